@@ -7,10 +7,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "texture.h"
+
 /* ---- Implementation limits (reported through glGet) ---------------------------------------- */
 #define SGL_MAX_LIGHTS 8
 #define SGL_MAX_CLIP_PLANES 6
-#define SGL_MAX_TEXTURE_UNITS 4          /* GL_MAX_TEXTURE_UNITS; texturing itself comes later */
 #define SGL_MAX_MODELVIEW_DEPTH 32
 #define SGL_MAX_PROJECTION_DEPTH 32
 #define SGL_MAX_TEXTURE_DEPTH 10
@@ -175,6 +176,7 @@ typedef struct sgl_context {
     sgl_matrix_stack modelview, projection;
     sgl_matrix_stack texture[SGL_MAX_TEXTURE_UNITS];
     GLuint active_texture;      /* 0-based server active texture unit */
+    sgl_texture_state tex;      /* texture objects, units, environments, texgen (texture.h) */
     float clip_plane[SGL_MAX_CLIP_PLANES][4]; /* eye-space plane coefficients */
     bool clip_plane_enabled[SGL_MAX_CLIP_PLANES];
     bool normalize;             /* GL_NORMALIZE */

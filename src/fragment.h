@@ -35,7 +35,9 @@
 
 /* Interpolated attributes, one row of 64 values each. Adding an attribute is adding an index
  * here and a plane in setup (raster.c: sgl_setup_plane); perspective-correct attributes lie in
- * [SGL_ATTR_PERSP_FIRST, SGL_ATTR_COUNT) and are divided by the interpolated 1/w per pixel. */
+ * [SGL_ATTR_PERSP_FIRST, SGL_ATTR_COUNT) and are divided by the interpolated 1/w per pixel.
+ * Only the attributes the current state reads are set up and evaluated (the validate step
+ * decides which); the others hold garbage. */
 enum {
     SGL_ATTR_Z = 0,          /* window z in [0,1] plus polygon offset, linear in screen space */
     SGL_ATTR_PERSP_FIRST,
@@ -43,11 +45,17 @@ enum {
     SGL_ATTR_G,
     SGL_ATTR_B,
     SGL_ATTR_A,
-    SGL_ATTR_SR,             /* secondary colour (zero unless separate specular) */
+    SGL_ATTR_SR,             /* secondary colour (zero unless separate specular or colour sum) */
     SGL_ATTR_SG,
     SGL_ATTR_SB,
-    SGL_ATTR_COUNT           /* texture coordinates, fog, eye position, normal go before this */
+    SGL_ATTR_FOG,            /* fog coordinate (sgl_vertex.fog), perspective-correct */
+    SGL_ATTR_TEX0,           /* s, t, r, q of unit u at SGL_ATTR_TEX0 + 4 u .. + 3, after texgen
+                                and the texture matrix, not divided by q */
+    SGL_ATTR_EYE = SGL_ATTR_TEX0 + 4 * SGL_MAX_TEXTURE_UNITS, /* eye-space x, y, z (GL_PHONG_WIN) */
+    SGL_ATTR_NX = SGL_ATTR_EYE + 3,  /* eye-space normal x, y, z (GL_PHONG_WIN), not unit length */
+    SGL_ATTR_COUNT = SGL_ATTR_NX + 3
 };
+#define SGL_ATTR_TEX(u) (SGL_ATTR_TEX0 + 4 * (u))
 
 typedef struct sgl_frag_block {
     int x, y;                   /* window coordinates of fragment 0 (lower-left of the block) */

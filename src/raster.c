@@ -162,7 +162,7 @@ void sgl_setup_planes(sgl_context *ctx, sgl_setup *s, const sgl_vertex *const v[
     }
     s->has_spec = any_spec(a, 3);
     /* Without a secondary colour its planes are never evaluated (see shade_block): skip them. */
-    int nattr = s->has_spec ? SGL_ATTR_COUNT : SGL_ATTR_SR;
+    int nattr = s->has_spec ? SGL_ATTR_FOG : SGL_ATTR_SR;
     /* Window z is affine in window x, y (it is produced by the viewport transform after the
      * divide), so it gets a plain plane. */
     s->plane[SGL_ATTR_Z] = plane3(pos, a[0][SGL_ATTR_Z], a[1][SGL_ATTR_Z], a[2][SGL_ATTR_Z]);
@@ -201,7 +201,7 @@ void sgl_setup_planes_line(sgl_context *ctx, sgl_setup *s, const sgl_vertex *v0,
     s->perspective = q[0] != q[1];
     /* a(u) = A0 + (A1 - A0) * (u - u0) / du, as a plane in x or y. */
     double w0[SGL_ATTR_COUNT + 1], w1[SGL_ATTR_COUNT + 1];
-    for (int k = 0; k < SGL_ATTR_COUNT; k++) {
+    for (int k = 0; k < SGL_ATTR_FOG; k++) {
         bool persp = s->perspective && k >= SGL_ATTR_PERSP_FIRST;
         bool flat = pa->flat && k >= SGL_ATTR_PERSP_FIRST;
         w0[k] = persp ? (double)a[0][k] * q[0] : a[0][k];
@@ -209,10 +209,10 @@ void sgl_setup_planes_line(sgl_context *ctx, sgl_setup *s, const sgl_vertex *v0,
         float a1 = flat ? a[0][k] : a[1][k];
         w1[k] = persp ? (double)a1 * q[1] : a1;
     }
-    w0[SGL_ATTR_COUNT] = s->perspective ? q[0] : 1.0;
-    w1[SGL_ATTR_COUNT] = s->perspective ? q[1] : 1.0;
-    for (int k = 0; k <= SGL_ATTR_COUNT; k++) {
-        sgl_plane *p = k < SGL_ATTR_COUNT ? &s->plane[k] : &s->q;
+    w0[SGL_ATTR_FOG] = s->perspective ? q[0] : 1.0;
+    w1[SGL_ATTR_FOG] = s->perspective ? q[1] : 1.0;
+    for (int k = 0; k <= SGL_ATTR_FOG; k++) {
+        sgl_plane *p = k < SGL_ATTR_FOG ? &s->plane[k] : &s->q;
         double d = (w1[k] - w0[k]) / du;
         p->a0 = w0[k] - d * u0;
         p->dadx = xmajor ? d : 0.0;
@@ -227,7 +227,7 @@ void sgl_setup_planes_const(sgl_context *ctx, sgl_setup *s, const sgl_vertex *v,
     float a[SGL_ATTR_COUNT];
     vertex_attrs(v, pa, a);
     s->has_spec = any_spec((const float (*)[SGL_ATTR_COUNT])&a, 1);
-    for (int k = 0; k < SGL_ATTR_COUNT; k++)
+    for (int k = 0; k < SGL_ATTR_FOG; k++)
         s->plane[k] = plane_const(a[k]);
     s->q = plane_const(1.0);
     s->perspective = false;
@@ -332,7 +332,7 @@ static void shade_block(sgl_context *ctx, const sgl_setup *s, int bx, int by, ui
     b->row0 = r0;
     b->row1 = r1;
     /* Without a secondary colour its planes are skipped (and the colour sum ignores them). */
-    int nattr = s->has_spec ? SGL_ATTR_COUNT : SGL_ATTR_SR;
+    int nattr = s->has_spec ? SGL_ATTR_FOG : SGL_ATTR_SR;
     for (int k = 0; k < nattr; k++)
         eval_plane(&s->plane[k], bx, by, r0, r1, b->attr[k]);
     if (s->perspective) {
