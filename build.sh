@@ -16,6 +16,12 @@ run) pkgs="cmake make gcc pkg-config libpng-dev" ;;
 test | asan) pkgs="cmake make gcc g++ clang pkg-config libpng-dev libosmesa6-dev" ;;
 *) echo "usage: $0 run|test|asan" >&2; exit 2 ;;
 esac
+# tests/glut: the classic GLUT programs' references run on freeglut + Mesa under Xvfb.
+case "$job" in test | asan) pkgs="$pkgs xvfb xauth freeglut3-dev libglu1-mesa-dev" ;; esac
+# softgl-glut's X11 window backend (Xlib, MIT-SHM); tests/glut_backend drives a real window under
+# Xvfb (xdotool, xwd from x11-apps) and checks the font tables against xfonts-base (python3).
+pkgs="$pkgs libx11-dev libxext-dev"
+case "$job" in test | asan) pkgs="$pkgs xdotool x11-apps xfonts-base python3" ;; esac
 
 missing=""
 for p in $pkgs; do

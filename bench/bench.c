@@ -408,20 +408,18 @@ static void draw_nothing(const struct scene_data *d)
     (void)d;
 }
 
-/* Texturing arrives in softgl with the texture issue; until then the scene is built only where
- * BENCH_HAVE_TEXTURES is set (the Mesa build), and softgl's column shows n/a. */
-#ifdef BENCH_HAVE_TEXTURES
 /* ------------------------------------------------------------------------------------------
  * tex16: 16 full-screen quads textured with a 256x256 RGBA8 image, GL_LINEAR filtering,
  * GL_REPEAT, GL_MODULATE by a smooth vertex colour, no depth test. Texture coordinates run
  * 0..4 across the screen, so each texel covers ~1.9 pixels at 1920x1080: the magnification
  * (bilinear) path of texturing.
+ * tex_fill32: the same with 32 quads (the texture issue's fill-rate scene).
  */
-enum { TEX_QUADS = 16, TEX_SIZE = 256 };
+enum { TEX_SIZE = 256 };
 
-static int setup_tex(struct scene_data *d)
+static int setup_tex_quads(struct scene_data *d, int quads)
 {
-    d->nprims = TEX_QUADS;
+    d->nprims = quads;
     GLubyte *img = malloc(4 * (size_t)TEX_SIZE * TEX_SIZE);
     if (!img)
         return -1;
@@ -455,6 +453,16 @@ static int setup_tex(struct scene_data *d)
     return 0;
 }
 
+static int setup_tex(struct scene_data *d)
+{
+    return setup_tex_quads(d, 16);
+}
+
+static int setup_tex_fill32(struct scene_data *d)
+{
+    return setup_tex_quads(d, 32);
+}
+
 static void draw_tex(const struct scene_data *d)
 {
     float w = (float)d->width, h = (float)d->height;
@@ -478,8 +486,6 @@ static void draw_tex(const struct scene_data *d)
     glEnd();
 }
 
-#endif
-
 /* ------------------------------------------------------------------------------------------ */
 
 static const struct scene scenes[] = {
@@ -498,11 +504,12 @@ static const struct scene scenes[] = {
     {"lines100k", 1024, 768, "Mline/s",
      "100k smooth-coloured 1-pixel lines, 8-40 pixels long, vertex+colour arrays",
      setup_lines, draw_lines, work_prims},
-#ifdef BENCH_HAVE_TEXTURES
     {"tex16", 1920, 1080, "Mpix/s",
      "16 full-screen bilinear-textured quads (256x256 RGBA, GL_MODULATE)",
      setup_tex, draw_tex, work_fullscreen},
-#endif
+    {"tex_fill32", 1920, 1080, "Mpix/s",
+     "32 full-screen bilinear-textured quads (256x256 RGBA, GL_LINEAR, GL_MODULATE)",
+     setup_tex_fill32, draw_tex, work_fullscreen},
     {"clear", 1920, 1080, "Mpix/s",
      "glClear of colour + depth only",
      setup_clear, draw_nothing, work_fullscreen},
@@ -778,10 +785,8 @@ static int run_scene(const struct scene *s, int frames, enum image_kind kind, co
         status = 1;
 
 out:
-#ifdef BENCH_HAVE_TEXTURES
     if (d.texture)
         glDeleteTextures(1, &d.texture);
-#endif
     if (ctx)
         OSMesaDestroyContext(ctx);
     free(d.pos);

@@ -19,6 +19,7 @@
 #define SGL_MAX_CLIENT_ATTRIB_DEPTH 16
 #define SGL_MAX_VIEWPORT 16384           /* GL_MAX_VIEWPORT_DIMS and largest OSMesa buffer side */
 #define SGL_MAX_LIST_NESTING 64          /* GL_MAX_LIST_NESTING */
+#define SGL_MAX_NAME_STACK_DEPTH 64     /* GL_MAX_NAME_STACK_DEPTH (selection), as Mesa */
 #define SGL_MAX_POINT_SIZE 255.0f        /* aliased point size range [1, 255], as Mesa */
 #define SGL_MAX_LINE_WIDTH 255.0f        /* aliased line width range [1, 255], as Mesa */
 
@@ -161,6 +162,9 @@ typedef struct sgl_framebuffer {
     uint8_t *stencil;      /* width*height, bottom row first; NULL when stencil_bits == 0 */
     int stencil_bits;      /* 0 or 8 */
     int accum_bits;        /* requested accumulation bits (accum buffer comes later) */
+    int16_t *accum;        /* accumulation buffer (accum.c): width*height RGBA, bottom row
+                              first, signed 16-bit fixed point v/32767 in [-1,1] (as Mesa's
+                              RGBA_SNORM16); NULL when accum_bits == 0 */
     int alloc_w, alloc_h;  /* size the depth/stencil buffers were allocated for */
 } sgl_framebuffer;
 
@@ -238,14 +242,63 @@ typedef struct sgl_context {
     GLint scissor[4];           /* x, y, width, height */
     GLuint stencil_writemask;
     bool dither;                /* GL_DITHER (accepted, no effect on 8-bit targets) */
+    /* Fog (GL_FOG_BIT; api_fragment.c). The enable is in enable_extra. */
+    struct {
+        GLenum mode;            /* GL_EXP; GL_LINEAR, GL_EXP2 */
+        float density, start, end, index; /* 1, 0, 1, 0 */
+        float color[4];         /* (0,0,0,0), clamped to [0,1] when set */
+        GLenum coord_src;       /* GL_FOG_COORDINATE_SOURCE: GL_FRAGMENT_DEPTH or GL_FOG_COORDINATE */
+    } fog;
+    /* Alpha test (GL_COLOR_BUFFER_BIT; api_fragment.c). The enable is in enable_extra. */
+    GLenum alpha_func;          /* GL_ALWAYS */
+    float alpha_ref;            /* 0, clamped to [0,1] when set */
+    /* Stencil test (GL_STENCIL_BUFFER_BIT; api_fragment.c). The enable is in enable_extra. */
+    GLenum stencil_func;        /* GL_ALWAYS */
+    GLint stencil_ref;          /* 0, as given (clamped to [0, 2^s - 1] when used) */
+    GLuint stencil_value_mask;  /* all ones */
+    GLenum stencil_fail, stencil_zfail, stencil_zpass; /* GL_KEEP x 3 */
+    /* Blending (GL_COLOR_BUFFER_BIT; api_fragment.c). The enable is in enable_extra. */
+    GLenum blend_src_rgb, blend_src_alpha; /* GL_ONE */
+    GLenum blend_dst_rgb, blend_dst_alpha; /* GL_ZERO */
+    GLenum blend_eq_rgb, blend_eq_alpha;   /* GL_FUNC_ADD */
+    float blend_color[4];       /* GL_BLEND_COLOR (0,0,0,0), clamped to [0,1] when set */
+    /* Logic op (GL_COLOR_BUFFER_BIT; api_fragment.c). The enable is in enable_extra. */
+    GLenum logic_op;            /* GL_COPY */
+    /* Polygon stipple (GL_POLYGON_STIPPLE_BIT): bit x of row y is window pixel (x mod 32,
+       y mod 32); row 0 is the first row given to glPolygonStipple. All ones initially. */
+    uint32_t polygon_stipple_pattern[32];
     sgl_enable_extra enable_extra; /* caps without a stage yet, XOR their initial values
                                       (api_enable.c) */
 
     /* Hints (GL_HINT_BIT) */
     GLenum hint_perspective, hint_point_smooth, hint_line_smooth, hint_polygon_smooth, hint_fog;
+    GLenum hint_phong;          /* GL_PHONG_HINT_WIN (accepted and queryable; no effect) */
 
     /* Pixel store (client state) */
     sgl_pixel_store pack, unpack;
+
+    /* Pixel transfer and zoom (GL_PIXEL_MODE_BIT; pixel.c, pixels.c) */
+    struct sgl_pixel_transfer {
+        float scale[4], bias[4]; /* GL_RED/GREEN/BLUE/ALPHA_SCALE (1) and _BIAS (0) */
+        float depth_scale, depth_bias; /* GL_DEPTH_SCALE (1), GL_DEPTH_BIAS (0) */
+        GLint index_shift, index_offset; /* GL_INDEX_SHIFT, GL_INDEX_OFFSET (0) */
+        bool map_color, map_stencil; /* GL_MAP_COLOR/_STENCIL: stored, maps not implemented */
+        float zoom[2];           /* glPixelZoom x, y (1, 1) */
+    } pixel;
+
+    /* Current raster position (GL_CURRENT_BIT; api_raster.c) */
+    struct sgl_raster_pos {
+        float win[4];            /* window x, y, z, clip w */
+        bool valid;              /* GL_CURRENT_RASTER_POSITION_VALID */
+        float color[4];          /* GL_CURRENT_RASTER_COLOR (lit, clamped) */
+        float secondary[4];      /* GL_CURRENT_RASTER_SECONDARY_COLOR */
+        float tex[SGL_MAX_TEXTURE_UNITS][4]; /* GL_CURRENT_RASTER_TEXTURE_COORDS */
+        float distance;          /* GL_CURRENT_RASTER_DISTANCE (eye distance or fog coord) */
+        float index;             /* GL_CURRENT_RASTER_INDEX */
+    } raster_pos;
+
+    /* Accumulation buffer clear value (GL_ACCUM_BUFFER_BIT; accum.c), each in [-1,1] */
+    float clear_accum[4];
 
     /* Vertex arrays (client state) */
     sgl_vertex_arrays arrays;
@@ -255,6 +308,27 @@ typedef struct sgl_context {
     int attrib_depth;
     struct sgl_client_attrib_node *client_attrib_stack[SGL_MAX_CLIENT_ATTRIB_DEPTH];
     int client_attrib_depth;
+
+    /* Render mode (select.c, api_select.c): GL_RENDER rasterizes; GL_SELECT records hits (the
+     * window z range of primitives surviving clipping and culling) per name-stack state;
+     * GL_FEEDBACK writes the primitives' window-space vertices to the feedback buffer. */
+    GLenum render_mode;         /* GL_RENDER */
+    struct sgl_select_state {
+        GLuint *buffer;         /* glSelectBuffer memory (client's), NULL before the call */
+        GLsizei size;           /* its size in GLuints */
+        GLsizei count;          /* values written so far (may pass size: then it overflowed) */
+        GLint hits;             /* hit records written since entering GL_SELECT */
+        bool hit;               /* a primitive hit since the last record */
+        float min_z, max_z;     /* window z range of this hit, in [0,1] */
+        GLuint names[SGL_MAX_NAME_STACK_DEPTH];
+        int depth;              /* name stack depth */
+    } select;
+    struct sgl_feedback_state {
+        GLfloat *buffer;        /* glFeedbackBuffer memory, NULL before the call */
+        GLsizei size;           /* in GLfloats */
+        GLenum type;            /* GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE, GL_4D_... */
+        GLsizei count;          /* values written so far (may pass size: overflow) */
+    } feedback;
 
     /* Display lists (dlist.c) */
     struct sgl_dlist_state *dlist;
@@ -272,6 +346,8 @@ typedef struct sgl_context {
         float normal[SGL_BATCH_SIZE][3];
         float color[SGL_BATCH_SIZE][4];
         float tex[SGL_MAX_TEXTURE_UNITS][SGL_BATCH_SIZE][4];
+        float secondary[SGL_BATCH_SIZE][4]; /* glSecondaryColor (vertex.c) */
+        float fog[SGL_BATCH_SIZE];   /* glFogCoord (vertex.c) */
         uint8_t edge[SGL_BATCH_SIZE];
         sgl_vertex out[SGL_BATCH_SIZE];
         sgl_vertex loop_first;  /* GL_LINE_LOOP: the first vertex, kept for the closing line */
@@ -296,6 +372,11 @@ typedef struct sgl_context {
         bool flat;                  /* GL_FLAT: primitives take their provoking vertex's colour */
         bool offset[2];             /* polygon offset applies to the front [0] / back [1] face,
                                        given the face's polygon mode */
+        /* Vertex stage (transform.c, sgl_vtx_validate), from the enables and shading state: */
+        uint8_t texgen[SGL_MAX_TEXTURE_UNITS]; /* bit c: coordinate c (S, T, R, Q) of unit u is
+                                       generated (GL_TEXTURE_GEN_*) */
+        bool color_sum;             /* unlit vertices carry the secondary colour (GL_COLOR_SUM) */
+        bool phong;                 /* GL_PHONG_WIN with lighting: light per fragment */
     } derived;
 
     struct sgl_raster_state *raster; /* rasterizer's own specializations (raster.c) */

@@ -37,6 +37,10 @@ enum {
     SGL_OP_ERROR,      /* a GL error enum, raised when run (argument errors of custom saves) */
     SGL_OP_ARRAYS,     /* mode (SGL_PRIM_NONE for glArrayElement), SGL_AE_* mask, element count,
                           data index of the elements' attributes */
+    SGL_OP_TEX_IMAGE,  /* api_texture.c: kind (0-3, sgl_tex_list_replay), target, level,
+                          internal format or x offset, y offset, width, height, border, stored
+                          format, data index of the floats (UINT32_MAX: pixels NULL) */
+    SGL_OP_PRIORITIZE, /* glPrioritizeTextures: n, data index of n names then n priorities */
     SGL_OP_COUNT
 };
 
@@ -187,6 +191,17 @@ static void put_doubles(sgl_context *ctx, sgl_dlist_word *w, const GLdouble *v, 
         d[k].f = (GLfloat)v[k];
 }
 
+/* n doubles as floats into `slots` words, the rest zero (glTexGendv). */
+static void put_doubles_slots(sgl_context *ctx, sgl_dlist_word *w, const GLdouble *v, int n,
+                              int slots)
+{
+    sgl_dlist_word *d = data(ctx, (size_t)slots, w);
+    if (!d)
+        return;
+    for (int k = 0; k < slots; k++)
+        d[k].f = k < n ? (GLfloat)v[k] : 0.0f;
+}
+
 /* Replay copies pointer arguments into a local array (a compound literal of the replaying
  * statement), so the public function gets a true GLfloat / GLint / GLdouble array. */
 static const GLfloat *get_floats(const sgl_dlist_word *d, sgl_dlist_word w, GLfloat *out, int n)
@@ -224,6 +239,14 @@ static const GLdouble *get_doubles(const sgl_dlist_word *d, sgl_dlist_word w, GL
 #define SGL_DL_ST_IVM(c, w, a, prev) put_ints(c, &(w), a, material_count(prev), 4)
 #define SGL_DL_ST_FVLM(c, w, a, prev) put_floats(c, &(w), a, light_model_count(prev), 4)
 #define SGL_DL_ST_IVLM(c, w, a, prev) put_ints(c, &(w), a, light_model_count(prev), 4)
+/* api_texture.c's vector parameters (counts from texture.h) */
+#define SGL_DL_ST_FVTP(c, w, a, prev) put_floats(c, &(w), a, sgl_tex_param_count(prev), 4)
+#define SGL_DL_ST_IVTP(c, w, a, prev) put_ints(c, &(w), a, sgl_tex_param_count(prev), 4)
+#define SGL_DL_ST_FVTE(c, w, a, prev) put_floats(c, &(w), a, sgl_tex_env_count(prev), 4)
+#define SGL_DL_ST_IVTE(c, w, a, prev) put_ints(c, &(w), a, sgl_tex_env_count(prev), 4)
+#define SGL_DL_ST_FVTG(c, w, a, prev) put_floats(c, &(w), a, sgl_tex_gen_count(prev), 4)
+#define SGL_DL_ST_IVTG(c, w, a, prev) put_ints(c, &(w), a, sgl_tex_gen_count(prev), 4)
+#define SGL_DL_ST_DVTG(c, w, a, prev) put_doubles_slots(c, &(w), a, sgl_tex_gen_count(prev), 4)
 
 #define SGL_DL_LD_F(d, w) (w).f
 #define SGL_DL_LD_D(d, w) ((GLdouble)(w).f)
@@ -238,6 +261,13 @@ static const GLdouble *get_doubles(const sgl_dlist_word *d, sgl_dlist_word w, GL
 #define SGL_DL_LD_IVM SGL_DL_LD_IVL
 #define SGL_DL_LD_FVLM SGL_DL_LD_FVL
 #define SGL_DL_LD_IVLM SGL_DL_LD_IVL
+#define SGL_DL_LD_FVTP SGL_DL_LD_FVL
+#define SGL_DL_LD_IVTP SGL_DL_LD_IVL
+#define SGL_DL_LD_FVTE SGL_DL_LD_FVL
+#define SGL_DL_LD_IVTE SGL_DL_LD_IVL
+#define SGL_DL_LD_FVTG SGL_DL_LD_FVL
+#define SGL_DL_LD_IVTG SGL_DL_LD_IVL
+#define SGL_DL_LD_DVTG SGL_DL_LD_DV4
 
 /* Store statements for the arguments a0.. into w[1].. by arity. */
 #define SGL_DL_STORE(n, kinds) SGL_DL_STORE_##n kinds
@@ -251,6 +281,10 @@ static const GLdouble *get_doubles(const sgl_dlist_word *d, sgl_dlist_word w, GL
     SGL_DL_STORE_4(k0, k1, k2, k3) SGL_DL_ST_##k4(ctx, w[5], a4, a3);
 #define SGL_DL_STORE_6(k0, k1, k2, k3, k4, k5)                                                    \
     SGL_DL_STORE_5(k0, k1, k2, k3, k4) SGL_DL_ST_##k5(ctx, w[6], a5, a4);
+#define SGL_DL_STORE_7(k0, k1, k2, k3, k4, k5, k6)                                                \
+    SGL_DL_STORE_6(k0, k1, k2, k3, k4, k5) SGL_DL_ST_##k6(ctx, w[7], a6, a5);
+#define SGL_DL_STORE_8(k0, k1, k2, k3, k4, k5, k6, k7)                                            \
+    SGL_DL_STORE_7(k0, k1, k2, k3, k4, k5, k6) SGL_DL_ST_##k7(ctx, w[8], a7, a6);
 
 /* Replay arguments from node p by arity. */
 #define SGL_DL_ARGS(n, kinds) SGL_DL_ARGS_##n kinds
@@ -262,6 +296,10 @@ static const GLdouble *get_doubles(const sgl_dlist_word *d, sgl_dlist_word w, GL
 #define SGL_DL_ARGS_5(k0, k1, k2, k3, k4) SGL_DL_ARGS_4(k0, k1, k2, k3), SGL_DL_LD_##k4(d, p[5])
 #define SGL_DL_ARGS_6(k0, k1, k2, k3, k4, k5)                                                     \
     SGL_DL_ARGS_5(k0, k1, k2, k3, k4), SGL_DL_LD_##k5(d, p[6])
+#define SGL_DL_ARGS_7(k0, k1, k2, k3, k4, k5, k6)                                                 \
+    SGL_DL_ARGS_6(k0, k1, k2, k3, k4, k5), SGL_DL_LD_##k6(d, p[7])
+#define SGL_DL_ARGS_8(k0, k1, k2, k3, k4, k5, k6, k7)                                             \
+    SGL_DL_ARGS_7(k0, k1, k2, k3, k4, k5, k6), SGL_DL_LD_##k7(d, p[8])
 
 #define SGL_DL_DEFINE_SAVE(name, n, kinds)                                                        \
     void sgl_dlist_save_##name(sgl_context *ctx SGL_DL_PARAMS(n, kinds))                          \
@@ -516,6 +554,105 @@ void sgl_dlist_save_MultiDrawElements(sgl_context *ctx, GLenum mode, const GLsiz
         sgl_dlist_save_DrawElements(ctx, mode, count[i], type, indices[i]);
 }
 
+/* ---- Texture images (api_texture.c) ------------------------------------------------------------ */
+
+static void save_tex_image(sgl_context *ctx, int kind, GLenum target, GLint level, GLint a,
+                           GLint b, GLsizei width, GLsizei height, GLint border, GLenum format,
+                           GLenum type, const GLvoid *pixels)
+{
+    size_t words;
+    GLenum stored;
+    int dims = kind == 0 || kind == 2 ? 1 : 2;
+    GLenum err = sgl_tex_list_image(ctx, dims, kind >= 2, target, width, height, format, type,
+                                    pixels, &words, &stored);
+    if (err != GL_NO_ERROR) {
+        save_error(ctx, err);
+        return;
+    }
+    if (words > (size_t)UINT32_MAX - 1) {
+        build_fail(ctx);
+        return;
+    }
+    sgl_dlist_word *w = node(ctx, SGL_OP_TEX_IMAGE, 10);
+    if (!w)
+        return;
+    w[1].u = (GLuint)kind;
+    w[2].u = target;
+    w[3].i = level;
+    w[4].i = a;
+    w[5].i = b;
+    w[6].i = width;
+    w[7].i = height;
+    w[8].i = border;
+    w[9].u = stored;
+    w[10].u = UINT32_MAX;
+    if (words == 0)
+        return;
+    sgl_dlist_word idx;
+    sgl_dlist_word *d = data(ctx, words, &idx);
+    if (!d)
+        return;
+    /* node() may not move: w points into the code array, data() grows the data array only. */
+    w[10] = idx;
+    sgl_tex_list_unpack(ctx, width, dims == 1 ? 1 : height, format, type, pixels, &d[0].f);
+}
+
+void sgl_dlist_save_TexImage1D(sgl_context *ctx, GLenum target, GLint level, GLint internalformat,
+                               GLsizei width, GLint border, GLenum format, GLenum type,
+                               const GLvoid *pixels)
+{
+    save_tex_image(ctx, 0, target, level, internalformat, 0, width, 1, border, format, type,
+                   pixels);
+}
+
+void sgl_dlist_save_TexImage2D(sgl_context *ctx, GLenum target, GLint level, GLint internalformat,
+                               GLsizei width, GLsizei height, GLint border, GLenum format,
+                               GLenum type, const GLvoid *pixels)
+{
+    save_tex_image(ctx, 1, target, level, internalformat, 0, width, height, border, format, type,
+                   pixels);
+}
+
+void sgl_dlist_save_TexSubImage1D(sgl_context *ctx, GLenum target, GLint level, GLint xoffset,
+                                  GLsizei width, GLenum format, GLenum type, const GLvoid *pixels)
+{
+    save_tex_image(ctx, 2, target, level, xoffset, 0, width, 1, 0, format, type, pixels);
+}
+
+void sgl_dlist_save_TexSubImage2D(sgl_context *ctx, GLenum target, GLint level, GLint xoffset,
+                                  GLint yoffset, GLsizei width, GLsizei height, GLenum format,
+                                  GLenum type, const GLvoid *pixels)
+{
+    save_tex_image(ctx, 3, target, level, xoffset, yoffset, width, height, 0, format, type,
+                   pixels);
+}
+
+void sgl_dlist_save_PrioritizeTextures(sgl_context *ctx, GLsizei n, const GLuint *textures,
+                                       const GLclampf *priorities)
+{
+    if (n < 0) {
+        save_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (n == 0 || !textures || !priorities)
+        return;
+    if ((size_t)n > ((size_t)UINT32_MAX - 1) / 2) {
+        build_fail(ctx);
+        return;
+    }
+    sgl_dlist_word *w = node(ctx, SGL_OP_PRIORITIZE, 2);
+    if (!w)
+        return;
+    w[1].u = (GLuint)n;
+    sgl_dlist_word *d = data(ctx, 2 * (size_t)n, &w[2]);
+    if (!d)
+        return;
+    for (GLsizei i = 0; i < n; i++) {
+        d[i].u = textures[i];
+        d[n + i].f = priorities[i];
+    }
+}
+
 /* Replay an ARRAYS node through the immediate-mode entry points. */
 static void replay_arrays(sgl_context *ctx, const sgl_dlist_word *p, const sgl_dlist_word *d)
 {
@@ -586,6 +723,18 @@ static void replay(sgl_context *ctx, const sgl_dlist_word *code, size_t len,
             replay_arrays(ctx, p, d);
             p += 5;
             break;
+        case SGL_OP_TEX_IMAGE: /* api_texture.c */
+            sgl_tex_list_replay(ctx, (int)p[1].u, p[2].u, p[3].i, p[4].i, p[5].i, p[6].i,
+                                p[7].i, p[8].i, p[9].u,
+                                p[10].u == UINT32_MAX ? NULL : &d[p[10].u].f);
+            p += 11;
+            break;
+        case SGL_OP_PRIORITIZE: {
+            GLsizei n = (GLsizei)p[1].u;
+            glPrioritizeTextures(n, &d[p[2].u].u, &d[p[2].u + (GLuint)n].f);
+            p += 3;
+            break;
+        }
         default:
             assert(!"corrupt display list");
             return;

@@ -43,6 +43,9 @@ void sgl_dlist_free(sgl_context *ctx); /* safe on a context whose init failed */
  *   IVM   const GLint *, the same
  *   FVLM  const GLfloat *, as many values as the glLightModel pname before it takes
  *   IVLM  const GLint *, the same
+ *   FVTP, IVTP  as many values as the glTexParameter pname before it takes (texture.h counts)
+ *   FVTE, IVTE  the same for glTexEnv
+ *   FVTG, IVTG, DVTG  the same for glTexGen (doubles copied as floats, as Mesa does)
  * Pointer kinds copy into the list's out-of-line data; an unknown pname copies nothing (the call
  * fails with GL_INVALID_ENUM when replayed, before it could read the values).
  * Immediate-mode variants with other types record through the float form their helper
@@ -119,9 +122,54 @@ void sgl_dlist_free(sgl_context *ctx); /* safe on a context whose init failed */
     /* api_enable.c */                                                                            \
     X(Enable, 1, (U))                                                                             \
     X(Disable, 1, (U))                                                                            \
+    /* api_fragment.c */                                                                          \
+    X(Fogf, 2, (U, F))                                                                            \
+    X(Fogi, 2, (U, I))                                                                            \
+    X(Fogfv, 2, (U, FV16))                                                                        \
+    X(AlphaFunc, 2, (U, F))                                                                       \
+    X(StencilFunc, 3, (U, I, U))                                                                  \
+    X(StencilOp, 3, (U, U, U))                                                                    \
+    X(BlendFunc, 2, (U, U))                                                                       \
+    X(BlendFuncSeparate, 4, (U, U, U, U))                                                         \
+    X(BlendEquation, 1, (U))                                                                      \
+    X(BlendColor, 4, (F, F, F, F))                                                                \
+    X(LogicOp, 1, (U))                                                                            \
+    /* api_raster.c, api_pixels.c */                                                              \
+    X(RasterPos4f, 4, (F, F, F, F))                                                               \
+    X(WindowPos3f, 3, (F, F, F))                                                                  \
+    X(PixelTransferf, 2, (U, F))                                                                  \
+    X(PixelZoom, 2, (F, F))                                                                       \
+    X(CopyPixels, 5, (I, I, I, I, U))                                                             \
+    X(Accum, 2, (U, F))                                                                           \
+    X(ClearAccum, 4, (F, F, F, F))                                                                \
+    /* api_texture.c (glTexImage*, glTexSubImage*, glPrioritizeTextures: hand-written below) */   \
+    X(BindTexture, 2, (U, U))                                                                     \
+    X(TexParameterf, 3, (U, U, F))                                                                \
+    X(TexParameteri, 3, (U, U, I))                                                                \
+    X(TexParameterfv, 3, (U, U, FVTP))                                                            \
+    X(TexParameteriv, 3, (U, U, IVTP))                                                            \
+    X(TexEnvf, 3, (U, U, F))                                                                      \
+    X(TexEnvi, 3, (U, U, I))                                                                      \
+    X(TexEnvfv, 3, (U, U, FVTE))                                                                  \
+    X(TexEnviv, 3, (U, U, IVTE))                                                                  \
+    X(TexGenf, 3, (U, U, F))                                                                      \
+    X(TexGeni, 3, (U, U, I))                                                                      \
+    X(TexGenfv, 3, (U, U, FVTG))                                                                  \
+    X(TexGeniv, 3, (U, U, IVTG))                                                                  \
+    X(TexGendv, 3, (U, U, DVTG))                                                                  \
+    X(CopyTexImage1D, 7, (U, I, U, I, I, I, I))                                                   \
+    X(CopyTexImage2D, 8, (U, I, U, I, I, I, I, I))                                                \
+    X(CopyTexSubImage1D, 6, (U, I, I, I, I, I))                                                   \
+    X(CopyTexSubImage2D, 8, (U, I, I, I, I, I, I, I))                                             \
     /* api_attrib.c */                                                                            \
     X(PushAttrib, 1, (U))                                                                         \
     X(PopAttrib, 0, ())                                                                           \
+    /* api_select.c */                                                                            \
+    X(InitNames, 0, ())                                                                           \
+    X(LoadName, 1, (U))                                                                           \
+    X(PushName, 1, (U))                                                                           \
+    X(PopName, 0, ())                                                                             \
+    X(PassThrough, 1, (F))                                                                        \
     /* api_dlist.c */                                                                             \
     X(CallList, 1, (U))                                                                           \
     X(ListBase, 1, (U))
@@ -162,6 +210,13 @@ void sgl_dlist_free(sgl_context *ctx); /* safe on a context whose init failed */
 #define SGL_DL_T_IVM const GLint *
 #define SGL_DL_T_FVLM const GLfloat *
 #define SGL_DL_T_IVLM const GLint *
+#define SGL_DL_T_FVTP const GLfloat *
+#define SGL_DL_T_IVTP const GLint *
+#define SGL_DL_T_FVTE const GLfloat *
+#define SGL_DL_T_IVTE const GLint *
+#define SGL_DL_T_FVTG const GLfloat *
+#define SGL_DL_T_IVTG const GLint *
+#define SGL_DL_T_DVTG const GLdouble *
 
 /* Parameter lists ", T0 a0, T1 a1, ..." by arity. */
 #define SGL_DL_PARAMS(n, kinds) SGL_DL_PARAMS_##n kinds
@@ -173,6 +228,10 @@ void sgl_dlist_free(sgl_context *ctx); /* safe on a context whose init failed */
 #define SGL_DL_PARAMS_5(k0, k1, k2, k3, k4) SGL_DL_PARAMS_4(k0, k1, k2, k3), SGL_DL_T_##k4 a4
 #define SGL_DL_PARAMS_6(k0, k1, k2, k3, k4, k5)                                                   \
     SGL_DL_PARAMS_5(k0, k1, k2, k3, k4), SGL_DL_T_##k5 a5
+#define SGL_DL_PARAMS_7(k0, k1, k2, k3, k4, k5, k6)                                               \
+    SGL_DL_PARAMS_6(k0, k1, k2, k3, k4, k5), SGL_DL_T_##k6 a6
+#define SGL_DL_PARAMS_8(k0, k1, k2, k3, k4, k5, k6, k7)                                           \
+    SGL_DL_PARAMS_7(k0, k1, k2, k3, k4, k5, k6), SGL_DL_T_##k7 a7
 
 #define SGL_DL_DECLARE_SAVE(name, n, kinds)                                                       \
     void sgl_dlist_save_##name(sgl_context *ctx SGL_DL_PARAMS(n, kinds));
@@ -199,6 +258,23 @@ void sgl_dlist_save_MultiDrawArrays(sgl_context *ctx, GLenum mode, const GLint *
                                     const GLsizei *count, GLsizei primcount);
 void sgl_dlist_save_MultiDrawElements(sgl_context *ctx, GLenum mode, const GLsizei *count,
                                       GLenum type, const void *const *indices, GLsizei primcount);
+/* Texture images (api_texture.c): unpacked now into floats through the unpack store
+ * (sgl_tex_list_image / sgl_tex_list_unpack of texture.h) and replayed through the same entry
+ * point with GL_FLOAT data; a format/type error is recorded for replay. glPrioritizeTextures
+ * copies its names and priorities. */
+void sgl_dlist_save_TexImage1D(sgl_context *ctx, GLenum target, GLint level, GLint internalformat,
+                               GLsizei width, GLint border, GLenum format, GLenum type,
+                               const GLvoid *pixels);
+void sgl_dlist_save_TexImage2D(sgl_context *ctx, GLenum target, GLint level, GLint internalformat,
+                               GLsizei width, GLsizei height, GLint border, GLenum format,
+                               GLenum type, const GLvoid *pixels);
+void sgl_dlist_save_TexSubImage1D(sgl_context *ctx, GLenum target, GLint level, GLint xoffset,
+                                  GLsizei width, GLenum format, GLenum type, const GLvoid *pixels);
+void sgl_dlist_save_TexSubImage2D(sgl_context *ctx, GLenum target, GLint level, GLint xoffset,
+                                  GLint yoffset, GLsizei width, GLsizei height, GLenum format,
+                                  GLenum type, const GLvoid *pixels);
+void sgl_dlist_save_PrioritizeTextures(sgl_context *ctx, GLsizei n, const GLuint *textures,
+                                       const GLclampf *priorities);
 
 /* ---- Execution and state (api_dlist.c, attrib.h) ------------------------------------------- */
 

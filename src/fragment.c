@@ -1,12 +1,14 @@
-/* fragment.c - the per-fragment stage: colour sum, depth test and colour write of 8x8 fragment
- * blocks into the framebuffer, through functions specialized once per state change.
+/* fragment.c - the per-fragment stage: colour (Phong, texturing, colour sum, fog), alpha,
+ * stencil and depth tests, blending or logic op and the colour write of 8x8 fragment blocks into
+ * the framebuffer, through functions specialized once per state change.
  *
- * Stage order (OpenGL 1.5 chapter 4.1; stages still to come in brackets):
- *   colour sum (3.9) -> [texturing 3.8, fog 3.10] -> scissor (4.1.2, done as traversal clipping
- *   in raster.c) -> [alpha test 4.1.4, stencil 4.1.5] -> depth test (4.1.6) -> [blending 4.1.7]
- *   -> colour mask and write (4.2.2).
- * While no stage between them reads colour, the colour sum is done after the depth test (see
- * sgl_fragment_block): same result, less work for hidden fragments.
+ * Stage order (OpenGL 1.5 sections 3.8-4.1):
+ *   [per-fragment lighting, GL_PHONG_WIN] -> primary colour clamped -> texturing (3.8) ->
+ *   colour sum (3.9) -> fog (3.10) -> scissor (4.1.2, done as traversal clipping in raster.c)
+ *   -> alpha test (4.1.4) -> stencil test (4.1.5) -> depth test (4.1.6) -> blending (4.1.7)
+ *   -> dithering (4.1.9: accepted, no effect) -> logic op (4.1.10) -> colour mask and write.
+ * While no test reads colour (no alpha test), the colour work is done after the stencil and
+ * depth tests (see sgl_fragment_block): same result, less work for hidden fragments.
  * A new stage is one more call in sgl_fragment_block, its variant chosen in
  * sgl_fragment_validate, so per-fragment loops never test GL state. */
 #include "fragment.h"
@@ -15,7 +17,17 @@
 #include <math.h>
 #include <string.h>
 
+#include "attrib.h"
+#include "fragops.h"
+#include "phong.h"
 #include "raster.h"
+#include "texture.h"
+
+/* The texturing and per-fragment lighting stages live in texture_env.c and phong.c; until those
+ * files are in the tree the references are weak, and a stage whose function is missing is
+ * skipped (validate never selects it). */
+#pragma weak sgl_texture_block
+#pragma weak sgl_phong_block
 
 static float clamp01(float c)
 {
@@ -45,10 +57,11 @@ static double round_even(double t)
 static int frag_begin(const sgl_frag_block *b) { return b->row0 * SGL_BLOCK; }
 static int frag_end(const sgl_frag_block *b) { return (b->row1 + 1) * SGL_BLOCK; }
 
-/* ---- Colour sum ----------------------------------------------------------------------------- */
+/* ---- Colour: primary, texturing, colour sum ------------------------------------------------ */
 
-/* Primary plus secondary colour (spec 3.9), clamped. The secondary colour is zero unless
- * lighting with GL_SEPARATE_SPECULAR_COLOR, so the sum is always done. */
+/* Primary plus secondary colour (spec 3.9), clamped, without texturing: one pass. The secondary
+ * colour is summed when the colour sum is on (GL_COLOR_SUM or lighting) and the primitive has a
+ * non-zero one (b->has_spec). */
 static void color_sum(sgl_frag_block *b)
 {
     int p0 = frag_begin(b), p1 = frag_end(b);
@@ -64,6 +77,134 @@ static void color_sum(sgl_frag_block *b)
     }
     for (int p = p0; p < p1; p++)
         b->color[3][p] = clamp01(b->attr[SGL_ATTR_A][p]);
+}
+
+/* With texturing the sum comes after the texture environments: clamp the primary colour into
+ * b->color, texture, then add the secondary colour and clamp again. */
+static void color_textured(sgl_context *ctx, sgl_frag_block *b)
+{
+    int p0 = frag_begin(b), p1 = frag_end(b);
+    for (int c = 0; c < 4; c++)
+        for (int p = p0; p < p1; p++)
+            b->color[c][p] = clamp01(b->attr[SGL_ATTR_R + c][p]);
+    sgl_texture_block(ctx, b);
+    if (b->has_spec)
+        for (int c = 0; c < 3; c++)
+            for (int p = p0; p < p1; p++)
+                b->color[c][p] = clamp01(b->color[c][p] + b->attr[SGL_ATTR_SR + c][p]);
+}
+
+/* Fog (spec 3.10), evaluated PER FRAGMENT from the interpolated fog coordinate (the attribute
+ * SGL_ATTR_FOG, perspective-correct; |z_eye| or glFogCoord's value, transform.c), as Mesa's
+ * fragment program does: f from the coordinate c by the mode, clamped to [0,1], then
+ * C = f C + (1 - f) C_fog for red, green and blue; alpha unchanged. In float. */
+#define SGL_FOG_MODES(X)                                                                          \
+    X(linear, GL_LINEAR, (rs->fog_end - c) * rs->fog_scale)                                      \
+    X(exp, GL_EXP, expf(-rs->fog_density * c))                                                   \
+    X(exp2, GL_EXP2, expf(-(rs->fog_density * c) * (rs->fog_density * c)))
+
+#define SGL_FOG_TEMPLATE(name, gl, factor)                                                        \
+    static void fog_##name(sgl_context *ctx, sgl_frag_block *b)                                   \
+    {                                                                                             \
+        const struct sgl_raster_state *rs = ctx->raster;                                          \
+        int p0 = frag_begin(b), p1 = frag_end(b);                                                 \
+        float f[SGL_BLOCK_PIXELS];                                                                \
+        for (int p = p0; p < p1; p++) {                                                           \
+            float c = b->attr[SGL_ATTR_FOG][p];                                                   \
+            f[p] = clamp01(factor);                                                               \
+        }                                                                                         \
+        for (int k = 0; k < 3; k++) {                                                             \
+            float fc = rs->fog_color[k];                                                          \
+            for (int p = p0; p < p1; p++)                                                         \
+                b->color[k][p] = f[p] * b->color[k][p] + (1.0f - f[p]) * fc;                      \
+        }                                                                                         \
+    }
+SGL_FOG_MODES(SGL_FOG_TEMPLATE)
+#undef SGL_FOG_TEMPLATE
+
+/* Everything that computes the fragment colour, in spec order. Its parts are chosen at validate
+ * (rs->phong, rs->texture, rs->fog); they are tested once per block. */
+static void shade(sgl_context *ctx, sgl_frag_block *b)
+{
+    const struct sgl_raster_state *rs = ctx->raster;
+    if (rs->phong)
+        sgl_phong_block(ctx, b);
+    if (rs->texture)
+        color_textured(ctx, b);
+    else
+        color_sum(b);
+    if (rs->fog)
+        rs->fog(ctx, b);
+}
+
+/* ---- Alpha test (4.1.4) ------------------------------------------------------------------------
+ * The fragment's alpha and the reference are compared after both are quantized to 8 bits,
+ * round(a * 255) against round(ref * 255), in float (integers are exact): llvmpipe tests alpha
+ * at the precision of an 8-bit colour buffer. */
+#define SGL_ALPHA_FUNCS(X)                                                                        \
+    X(never, GL_NEVER, 0)                                                                         \
+    X(less, GL_LESS, a < r)                                                                       \
+    X(equal, GL_EQUAL, a == r)                                                                    \
+    X(lequal, GL_LEQUAL, a <= r)                                                                  \
+    X(greater, GL_GREATER, a > r)                                                                 \
+    X(notequal, GL_NOTEQUAL, a != r)                                                              \
+    X(gequal, GL_GEQUAL, a >= r)
+
+#define SGL_ALPHA_TEMPLATE(name, gl, pass)                                                        \
+    static void alpha_##name(sgl_context *ctx, sgl_frag_block *b)                                 \
+    {                                                                                             \
+        const float r = ctx->raster->alpha_ref;                                                   \
+        (void)r;                                                                                  \
+        uint64_t keep = 0;                                                                        \
+        for (int p = frag_begin(b); p < frag_end(b); p++) {                                       \
+            float a = round_even_small(b->color[3][p] * 255.0f);                                  \
+            (void)a;                                                                              \
+            keep |= (uint64_t)(pass) << p;                                                        \
+        }                                                                                         \
+        b->mask &= keep;                                                                          \
+    }
+SGL_ALPHA_FUNCS(SGL_ALPHA_TEMPLATE)
+#undef SGL_ALPHA_TEMPLATE
+
+/* ---- Stencil test (4.1.5) ----------------------------------------------------------------------
+ * Table driven: validate computes, for each of the 256 stencil values, whether the test passes
+ * ((ref & mask) func (value & mask), ref clamped to [0, 255]) and the value each of the three
+ * operations leaves, with the write mask applied; the per-fragment work is table lookups. The
+ * depth test runs inside the stencil stage, because its outcome selects the operation. */
+static void stencil_apply(uint8_t *st, int x, int y, int width, uint64_t m, const uint8_t *tab)
+{
+    while (m) {
+        int p = __builtin_ctzll(m);
+        m &= m - 1;
+        uint8_t *v = st + (size_t)(y + p / SGL_BLOCK) * (size_t)width + (size_t)(x + p % SGL_BLOCK);
+        *v = tab[*v];
+    }
+}
+
+static void stencil_depth(sgl_context *ctx, sgl_frag_block *b)
+{
+    const struct sgl_raster_state *rs = ctx->raster;
+    uint8_t *st = ctx->fb.stencil;
+    int w = ctx->fb.width;
+    uint64_t live = b->mask, pass = 0;
+    for (uint64_t m = live; m;) {
+        int p = __builtin_ctzll(m);
+        m &= m - 1;
+        uint8_t v = st[(size_t)(b->y + p / SGL_BLOCK) * (size_t)w + (size_t)(b->x + p % SGL_BLOCK)];
+        pass |= (uint64_t)rs->stencil_pass[v] << p;
+    }
+    if (!rs->stencil_keep[0])
+        stencil_apply(st, b->x, b->y, w, live & ~pass, rs->stencil_tab[0]);
+    b->mask = pass;
+    if (pass && rs->depth) {
+        rs->zconv(ctx, b);
+        rs->depth(ctx, b);
+    }
+    /* Without a depth test (or depth buffer) every stencil-passing fragment passes depth. */
+    if (!rs->stencil_keep[1])
+        stencil_apply(st, b->x, b->y, w, pass & ~b->mask, rs->stencil_tab[1]);
+    if (!rs->stencil_keep[2])
+        stencil_apply(st, b->x, b->y, w, b->mask, rs->stencil_tab[2]);
 }
 
 /* ---- Depth --------------------------------------------------------------------------------------
@@ -370,6 +511,218 @@ static unsigned byte_shift(int off)
     return 0; /* unreachable: one of the four shifts fills each byte */
 }
 
+/* ---- Blending (4.1.7) and logic op (4.1.10) -------------------------------------------------
+ * Both work on integer colours, as llvmpipe does for 8-bit colour buffers: the source colour is
+ * quantized to 8 bits (c * 255 rounded, as the colour write), the destination read as stored.
+ * Blending: every factor of table 4.2 is the linear form
+ *     f = t0 + t1 S_c + t2 S_a + t3 D_c + t4 D_a + t5 min(S_a, 255 - D_a)
+ * with t0 in 0..255 (0, 255, the 8-bit constant colour or 255 minus it) and t1..t5 in {-1, 0, 1},
+ * chosen per channel at validate, so one branch-free loop does every factor pair. Products are
+ * round(x f / 255) (exact integer rounding: x f / 255 is never a tie), the equation adds or
+ * subtracts them and clamps to [0, 255]; GL_MIN and GL_MAX take the per-channel minimum and
+ * maximum of S and D (no factors, spec 4.1.7). RGB_565 destinations are expanded to 8 bits
+ * (round(v * 255 / 31) and / 63) for blending. Formats without alpha read destination alpha 1.
+ * The result goes back to b->color as r / 255 (r / max for logic ops on RGB_565), which the
+ * colour write turns back into exactly r. */
+
+static void read_word(const sgl_context *ctx, const sgl_frag_block *b, int32_t d[4][64])
+{
+    const struct sgl_raster_state *rs = ctx->raster;
+    for (uint64_t m = b->mask; m;) {
+        int p = __builtin_ctzll(m);
+        m &= m - 1;
+        uint32_t px = load32(rs->color_base + (ptrdiff_t)(b->y + p / SGL_BLOCK) * rs->color_stride +
+                             (ptrdiff_t)(b->x + p % SGL_BLOCK) * 4);
+        for (int c = 0; c < 4; c++)
+            d[c][p] = (int32_t)((px >> rs->shift8[c]) & 0xffu);
+    }
+}
+
+#define SGL_READ_BYTES_TEMPLATE(name, fmt, ro, go, bo)                                            \
+    static void read_##name(const sgl_context *ctx, const sgl_frag_block *b, int32_t d[4][64])    \
+    {                                                                                             \
+        const struct sgl_raster_state *rs = ctx->raster;                                          \
+        for (uint64_t m = b->mask; m;) {                                                          \
+            int p = __builtin_ctzll(m);                                                           \
+            m &= m - 1;                                                                           \
+            const uint8_t *px = rs->color_base +                                                  \
+                                (ptrdiff_t)(b->y + p / SGL_BLOCK) * rs->color_stride +            \
+                                (ptrdiff_t)(b->x + p % SGL_BLOCK) * 3;                            \
+            d[0][p] = px[ro];                                                                     \
+            d[1][p] = px[go];                                                                     \
+            d[2][p] = px[bo];                                                                     \
+            d[3][p] = 255;                                                                        \
+        }                                                                                         \
+    }
+SGL_TRIPLE_FORMATS(SGL_READ_BYTES_TEMPLATE)
+#undef SGL_READ_BYTES_TEMPLATE
+
+/* RGB_565 as stored (5, 6, 5 bits: logic ops) or expanded to 8 bits (blending). */
+#define SGL_READ_565_TEMPLATE(name, expand)                                                       \
+    static void read_##name(const sgl_context *ctx, const sgl_frag_block *b, int32_t d[4][64])    \
+    {                                                                                             \
+        const struct sgl_raster_state *rs = ctx->raster;                                          \
+        for (uint64_t m = b->mask; m;) {                                                          \
+            int p = __builtin_ctzll(m);                                                           \
+            m &= m - 1;                                                                           \
+            uint16_t v;                                                                           \
+            memcpy(&v, rs->color_base + (ptrdiff_t)(b->y + p / SGL_BLOCK) * rs->color_stride +    \
+                           (ptrdiff_t)(b->x + p % SGL_BLOCK) * 2,                                 \
+                   2);                                                                            \
+            int32_t r = v >> 11, g = (v >> 5) & 63, bl = v & 31;                                  \
+            d[0][p] = expand ? (r * 510 + 31) / 62 : r;                                           \
+            d[1][p] = expand ? (g * 510 + 63) / 126 : g;                                          \
+            d[2][p] = expand ? (bl * 510 + 31) / 62 : bl;                                         \
+            d[3][p] = 255;                                                                        \
+        }                                                                                         \
+    }
+SGL_READ_565_TEMPLATE(565, 0)
+SGL_READ_565_TEMPLATE(565_8, 1)
+#undef SGL_READ_565_TEMPLATE
+
+/* round(x * f / 255) for x, f in [0, 255]. */
+static int32_t mul255(int32_t x, int32_t f)
+{
+    return (2 * x * f + 255) / 510;
+}
+
+static int32_t clamp255(int32_t v)
+{
+    return v < 0 ? 0 : v > 255 ? 255 : v;
+}
+
+/* Source colour quantized to 8 bits into s[][], destination into d[][]. */
+static void blend_inputs(sgl_context *ctx, const sgl_frag_block *b, int32_t s[4][64],
+                         int32_t d[4][64])
+{
+    memset(d, 0, sizeof(int32_t[4][64]));
+    ctx->raster->read_dst(ctx, b, d);
+    for (int c = 0; c < 4; c++)
+        for (int p = frag_begin(b); p < frag_end(b); p++)
+            s[c][p] = (int32_t)to_unorm8(b->color[c][p]);
+}
+
+static void blend_linear(sgl_context *ctx, sgl_frag_block *b)
+{
+    const struct sgl_raster_state *rs = ctx->raster;
+    int32_t s[4][64], d[4][64];
+    blend_inputs(ctx, b, s, d);
+    const int32_t ss = rs->bsign[0], ds = rs->bsign[1];
+    for (int c = 0; c < 4; c++) {
+        const int32_t *ks = rs->bk[0][c], *kd = rs->bk[1][c];
+        for (int p = frag_begin(b); p < frag_end(b); p++) {
+            int32_t sat = s[3][p] < 255 - d[3][p] ? s[3][p] : 255 - d[3][p];
+            int32_t fs = ks[0] + ks[1] * s[c][p] + ks[2] * s[3][p] + ks[3] * d[c][p] +
+                         ks[4] * d[3][p] + ks[5] * sat;
+            int32_t fd = kd[0] + kd[1] * s[c][p] + kd[2] * s[3][p] + kd[3] * d[c][p] +
+                         kd[4] * d[3][p] + kd[5] * sat;
+            int32_t r = ss * mul255(s[c][p], fs) + ds * mul255(d[c][p], fd);
+            b->color[c][p] = (float)clamp255(r) * (1.0f / 255.0f);
+        }
+    }
+}
+
+#define SGL_BLEND_MINMAX_TEMPLATE(name, op)                                                       \
+    static void blend_##name(sgl_context *ctx, sgl_frag_block *b)                                 \
+    {                                                                                             \
+        int32_t s[4][64], d[4][64];                                                               \
+        blend_inputs(ctx, b, s, d);                                                               \
+        for (int c = 0; c < 4; c++)                                                               \
+            for (int p = frag_begin(b); p < frag_end(b); p++) {                                   \
+                int32_t x = s[c][p], y = d[c][p];                                                 \
+                b->color[c][p] = (float)(x op y ? x : y) * (1.0f / 255.0f);                       \
+            }                                                                                     \
+    }
+SGL_BLEND_MINMAX_TEMPLATE(min, <)
+SGL_BLEND_MINMAX_TEMPLATE(max, >)
+#undef SGL_BLEND_MINMAX_TEMPLATE
+
+/* The sixteen logic ops of table 4.3 on source s and destination d (bits of the channel). */
+#define SGL_LOGIC_OPS(X)                                                                          \
+    X(clear, GL_CLEAR, 0)                                                                         \
+    X(and, GL_AND, s & d)                                                                         \
+    X(and_reverse, GL_AND_REVERSE, s & ~d)                                                        \
+    X(copy, GL_COPY, s)                                                                           \
+    X(and_inverted, GL_AND_INVERTED, ~s & d)                                                      \
+    X(noop, GL_NOOP, d)                                                                           \
+    X(xor, GL_XOR, s ^ d)                                                                         \
+    X(or, GL_OR, s | d)                                                                           \
+    X(nor, GL_NOR, ~(s | d))                                                                      \
+    X(equiv, GL_EQUIV, ~(s ^ d))                                                                  \
+    X(invert, GL_INVERT, ~d)                                                                      \
+    X(or_reverse, GL_OR_REVERSE, s | ~d)                                                          \
+    X(copy_inverted, GL_COPY_INVERTED, ~s)                                                        \
+    X(or_inverted, GL_OR_INVERTED, ~s | d)                                                        \
+    X(nand, GL_NAND, ~(s & d))                                                                    \
+    X(set, GL_SET, ~0)
+
+/* Source quantized to each channel's bits (c * max rounded, as the colour write does). */
+#define SGL_LOGIC_TEMPLATE(name, gl, expr)                                                        \
+    static void logic_##name(sgl_context *ctx, sgl_frag_block *b)                                 \
+    {                                                                                             \
+        const struct sgl_raster_state *rs = ctx->raster;                                          \
+        int32_t dst[4][64];                                                                       \
+        memset(dst, 0, sizeof dst);                                                               \
+        rs->read_dst(ctx, b, dst);                                                                \
+        for (int c = 0; c < 4; c++) {                                                             \
+            const int32_t max = rs->cmax[c];                                                      \
+            const float fmax = (float)max, inv = rs->cinv[c];                                     \
+            for (int p = frag_begin(b); p < frag_end(b); p++) {                                   \
+                int32_t s = (int32_t)round_even_small(b->color[c][p] * fmax), d = dst[c][p];      \
+                (void)s;                                                                          \
+                (void)d;                                                                          \
+                b->color[c][p] = (float)((expr) & max) * inv;                                     \
+            }                                                                                     \
+        }                                                                                         \
+    }
+SGL_LOGIC_OPS(SGL_LOGIC_TEMPLATE)
+#undef SGL_LOGIC_TEMPLATE
+
+static sgl_frag_fn pick_logic(GLenum op)
+{
+    switch (op) {
+#define X(name, gl, expr)                                                                         \
+    case gl:                                                                                      \
+        return logic_##name;
+        SGL_LOGIC_OPS(X)
+#undef X
+    default:
+        return NULL; /* unreachable: glLogicOp validates */
+    }
+}
+
+/* The coefficients t0..t5 of a blend factor for channel c (see above); k: the constant colour
+ * in 8 bits. */
+static void blend_coeffs(GLenum f, int c, const int32_t k[4], int32_t t[6])
+{
+    memset(t, 0, 6 * sizeof t[0]);
+    bool alpha = c == 3;
+    switch (f) {
+    case GL_ZERO: break;
+    case GL_ONE: t[0] = 255; break;
+    case GL_SRC_COLOR: t[1] = 1; break;
+    case GL_ONE_MINUS_SRC_COLOR: t[0] = 255; t[1] = -1; break;
+    case GL_SRC_ALPHA: t[2] = 1; break;
+    case GL_ONE_MINUS_SRC_ALPHA: t[0] = 255; t[2] = -1; break;
+    case GL_DST_COLOR: t[3] = 1; break;
+    case GL_ONE_MINUS_DST_COLOR: t[0] = 255; t[3] = -1; break;
+    case GL_DST_ALPHA: t[4] = 1; break;
+    case GL_ONE_MINUS_DST_ALPHA: t[0] = 255; t[4] = -1; break;
+    case GL_CONSTANT_COLOR: t[0] = k[c]; break;
+    case GL_ONE_MINUS_CONSTANT_COLOR: t[0] = 255 - k[c]; break;
+    case GL_CONSTANT_ALPHA: t[0] = k[3]; break;
+    case GL_ONE_MINUS_CONSTANT_ALPHA: t[0] = 255 - k[3]; break;
+    /* (f, f, f, 1) with f = min(A_s, 1 - A_d) */
+    case GL_SRC_ALPHA_SATURATE:
+        if (alpha)
+            t[0] = 255;
+        else
+            t[5] = 1;
+        break;
+    default: break; /* unreachable: glBlendFunc validates */
+    }
+}
+
 /* ---- Specialization and the stage sequence ------------------------------------------------- */
 
 void sgl_fragment_validate(sgl_context *ctx)
@@ -418,27 +771,157 @@ void sgl_fragment_validate(sgl_context *ctx)
         rs->write = NULL;
     else
         rs->write = pick_write(fb->format, written != stored);
+
+    /* Colour computation. rs->phong was set with the attribute list (raster.c). */
+    rs->phong = rs->phong && sgl_phong_block != NULL;
+    rs->texture = ctx->tex.active_mask != 0 && sgl_texture_block != NULL;
+    rs->fog = NULL;
+    if (sgl_enable_extra_get(ctx, GL_FOG)) {
+        rs->fog = ctx->fog.mode == GL_LINEAR ? fog_linear
+                  : ctx->fog.mode == GL_EXP2 ? fog_exp2 : fog_exp;
+        for (int c = 0; c < 3; c++)
+            rs->fog_color[c] = ctx->fog.color[c];
+        /* f = (end - c) / (end - start); start == end would divide by zero: the factor is then
+         * taken as (end - c), as Mesa does (its _Scale is 1 in that case). */
+        float range = ctx->fog.end - ctx->fog.start;
+        rs->fog_scale = range != 0.0f ? 1.0f / range : 1.0f;
+        rs->fog_end = ctx->fog.end;
+        rs->fog_density = ctx->fog.density;
+    }
+
+    /* Alpha test (GL_ALWAYS passes everything: no stage). */
+    rs->alpha = NULL;
+    if (sgl_enable_extra_get(ctx, GL_ALPHA_TEST)) {
+        switch (ctx->alpha_func) {
+#define X(name, gl, pass)                                                                         \
+    case gl:                                                                                      \
+        rs->alpha = alpha_##name;                                                                 \
+        break;
+            SGL_ALPHA_FUNCS(X)
+#undef X
+        default: break;
+        }
+        rs->alpha_ref = round_even_small(ctx->alpha_ref * 255.0f);
+    }
+    rs->color_early = rs->alpha != NULL;
+
+    /* Stencil: without a stencil buffer the test always passes and nothing is written (spec
+     * 4.1.5). */
+    rs->stencil = NULL;
+    if (sgl_enable_extra_get(ctx, GL_STENCIL_TEST) && fb->stencil) {
+        rs->stencil = stencil_depth;
+        int32_t ref = ctx->stencil_ref < 0 ? 0 : ctx->stencil_ref > 255 ? 255 : ctx->stencil_ref;
+        uint32_t vm = ctx->stencil_value_mask & 0xffu, wm = ctx->stencil_writemask & 0xffu;
+        uint32_t r = (uint32_t)ref & vm;
+        const GLenum ops[3] = {ctx->stencil_fail, ctx->stencil_zfail, ctx->stencil_zpass};
+        for (int v = 0; v < 256; v++) {
+            uint32_t m = (uint32_t)v & vm;
+            bool pass;
+            switch (ctx->stencil_func) {
+            case GL_NEVER: pass = false; break;
+            case GL_LESS: pass = r < m; break;
+            case GL_LEQUAL: pass = r <= m; break;
+            case GL_GREATER: pass = r > m; break;
+            case GL_GEQUAL: pass = r >= m; break;
+            case GL_EQUAL: pass = r == m; break;
+            case GL_NOTEQUAL: pass = r != m; break;
+            default: pass = true; break;
+            }
+            rs->stencil_pass[v] = pass;
+            for (int k = 0; k < 3; k++) {
+                uint32_t nv = sgl_stencil_op(ops[k], (uint8_t)v, (uint8_t)ref);
+                rs->stencil_tab[k][v] = (uint8_t)(((uint32_t)v & ~wm) | (nv & wm));
+            }
+        }
+        for (int k = 0; k < 3; k++)
+            rs->stencil_keep[k] = ops[k] == GL_KEEP || wm == 0;
+    }
+
+    /* Blending or logic op; the logic op replaces blending when both are on (spec 4.1.10). */
+    bool is565 = fb->format == OSMESA_RGB_565;
+    for (int c = 0; c < 4; c++) {
+        rs->cmax[c] = (is565 && c < 3) ? (c == 1 ? 63 : 31) : 255;
+        rs->cinv[c] = 1.0f / (float)rs->cmax[c];
+    }
+    sgl_read_fn read_native = read_word;
+    switch (fb->format) {
+    case OSMESA_RGB: read_native = read_rgb; break;
+    case OSMESA_BGR: read_native = read_bgr; break;
+    case OSMESA_RGB_565: read_native = read_565; break;
+    default: break;
+    }
+    rs->blend = NULL;
+    if (!rs->write) {
+        /* nothing is written: nothing to blend */
+    } else if (sgl_enable_extra_get(ctx, GL_COLOR_LOGIC_OP)) {
+        rs->blend = ctx->logic_op == GL_COPY ? NULL : pick_logic(ctx->logic_op);
+        rs->read_dst = read_native;
+    } else if (sgl_enable_extra_get(ctx, GL_BLEND)) {
+        rs->read_dst = is565 ? read_565_8 : read_native;
+        int32_t k[4];
+        for (int c = 0; c < 4; c++)
+            k[c] = (int32_t)to_unorm8(ctx->blend_color[c]);
+        for (int c = 0; c < 4; c++) {
+            bool a = c == 3;
+            blend_coeffs(a ? ctx->blend_src_alpha : ctx->blend_src_rgb, c, k, rs->bk[0][c]);
+            blend_coeffs(a ? ctx->blend_dst_alpha : ctx->blend_dst_rgb, c, k, rs->bk[1][c]);
+        }
+        switch (ctx->blend_eq_rgb) {
+        case GL_MIN: rs->blend = blend_min; break;
+        case GL_MAX: rs->blend = blend_max; break;
+        default:
+            rs->blend = blend_linear;
+            rs->bsign[0] = ctx->blend_eq_rgb == GL_FUNC_REVERSE_SUBTRACT ? -1 : 1;
+            rs->bsign[1] = ctx->blend_eq_rgb == GL_FUNC_SUBTRACT ? -1 : 1;
+            break;
+        }
+    }
+}
+
+/* After a test emptied rows at either end of a block, later stages skip them; with texturing
+ * the range stays whole 2x2 quads. The mask is not empty. */
+static void trim_rows(const struct sgl_raster_state *rs, sgl_frag_block *b)
+{
+    while (!((b->mask >> (b->row0 * SGL_BLOCK)) & 0xff))
+        b->row0++;
+    while (!((b->mask >> (b->row1 * SGL_BLOCK)) & 0xff))
+        b->row1--;
+    if (rs->quad_rows) {
+        b->row0 &= ~1;
+        b->row1 |= 1;
+    }
 }
 
 void sgl_fragment_block(sgl_context *ctx, sgl_frag_block *b)
 {
     const struct sgl_raster_state *rs = ctx->raster;
-    if (rs->depth) {
+    /* The alpha test reads the final colour, so then the colour comes first. */
+    if (rs->color_early) {
+        shade(ctx, b);
+        rs->alpha(ctx, b);
+        if (!b->mask)
+            return;
+        trim_rows(rs, b);
+    }
+    if (rs->stencil) {
+        rs->stencil(ctx, b); /* with the depth test inside */
+        if (!b->mask)
+            return;
+        trim_rows(rs, b);
+    } else if (rs->depth) {
         rs->zconv(ctx, b);
         rs->depth(ctx, b);
         if (!b->mask)
             return;
-        /* Later stages skip the rows the depth test emptied at either end. */
-        while (!((b->mask >> (b->row0 * SGL_BLOCK)) & 0xff))
-            b->row0++;
-        while (!((b->mask >> (b->row1 * SGL_BLOCK)) & 0xff))
-            b->row1--;
+        trim_rows(rs, b);
     }
-    /* The colour sum runs after the depth test, on the survivors only: nothing between them
-     * reads colour yet, and the result is the same. An alpha test must move it back before the
-     * depth test. */
+    /* Otherwise the colour work runs after the tests, on the survivors only: nothing before
+     * them reads colour, and the result is the same. */
     if (rs->write) {
-        color_sum(b);
+        if (!rs->color_early)
+            shade(ctx, b);
+        if (rs->blend)
+            rs->blend(ctx, b);
         rs->write(ctx, b);
     }
 }

@@ -64,7 +64,9 @@ typedef struct sgl_frag_block {
                                    the arrays below hold values only for those rows, so every
                                    stage loops over fragments row0 * 8 .. row1 * 8 + 7 alone
                                    (small primitives cover one to three rows of a block) */
-    bool has_spec;              /* SGL_ATTR_SR.. are valid; false: the secondary colour is zero */
+    bool has_spec;              /* SGL_ATTR_SR.. are valid; false: the secondary colour is zero
+                                   (or the colour sum is off) */
+    int face;                   /* 0 front, 1 back (sgl_prim_attr.face): two-sided Phong */
     float attr[SGL_ATTR_COUNT][SGL_BLOCK_PIXELS]; /* interpolated at pixel centres */
     float color[4][SGL_BLOCK_PIXELS]; /* colour after the colour sum, clamped to [0,1] */
     uint32_t z[SGL_BLOCK_PIXELS];     /* window z in depth buffer units, [0, depth_max] */
@@ -91,18 +93,32 @@ typedef struct sgl_setup {
     sgl_plane q;                /* 1/w: perspective divisor plane */
     bool perspective;           /* q varies: divide perspective attributes per pixel */
     bool has_spec;              /* some vertex has a non-zero secondary colour */
+    /* Stipples, applied to the coverage of each block before shading (raster.c): */
+    bool poly_stipple;          /* polygon: AND with ctx->polygon_stipple_pattern */
+    bool line_stipple;          /* line: pixel with major coordinate u is drawn when bit
+                                   ((stip_k0 + stip_dir * (u - stip_u0)) / factor) mod 16 of the
+                                   pattern is set */
+    bool stip_xmajor;
+    int64_t stip_u0;            /* major coordinate of the first pixel drawn */
+    int stip_dir;               /* +1 or -1: direction of travel along the major axis */
+    uint32_t stip_k0;           /* stipple counter at the first pixel */
 } sgl_setup;
 
 /* ---- Per-fragment stage -------------------------------------------------------------------------
- * fragment.c runs a fixed sequence of stages on each block:
- *   colour sum -> [texture, fog, alpha test, stencil: later] -> depth -> [blend: later] ->
- *   colour write with colour mask.
+ * fragment.c runs a fixed sequence of stages on each block (OpenGL 1.5 sections 3.8-4.1):
+ *   [Phong lighting] -> primary colour clamped -> [texturing] -> [colour sum] -> [fog] ->
+ *   [alpha test] -> [stencil test] -> depth test -> [blend or logic op] -> colour write with
+ *   colour mask (scissor is traversal clipping).
  * The variable parts are function pointers chosen once in sgl_raster_validate (one per depth
- * function x depth write, one per framebuffer format x masked/unmasked), so per-fragment loops
- * hold no tests of GL state. */
+ * function x depth write, one per fog mode, alpha function, blend equation class, logic op,
+ * framebuffer format x masked/unmasked), so per-fragment loops hold no tests of GL state. */
 typedef void (*sgl_zconv_fn)(sgl_context *ctx, sgl_frag_block *b);
 typedef void (*sgl_depth_fn)(sgl_context *ctx, sgl_frag_block *b);
 typedef void (*sgl_write_fn)(sgl_context *ctx, const sgl_frag_block *b);
+typedef void (*sgl_frag_fn)(sgl_context *ctx, sgl_frag_block *b);
+/* Destination colours of the live fragments as integers 0..max of the format's channels (alpha
+ * max when the format stores none). */
+typedef void (*sgl_read_fn)(const sgl_context *ctx, const sgl_frag_block *b, int32_t d[4][64]);
 
 /* Everything the rasterizer specializes on, compared once per primitive so that a state change
  * that forgot its dirty bit cannot leave stale function pointers (a handful of compares per
@@ -117,6 +133,13 @@ typedef struct sgl_raster_key {
     bool depth_test, depth_mask;
     GLenum depth_func;
     bool color_mask[4];
+    void *stencil;              /* the stencil buffer (fragment stages read it) */
+    unsigned tex_active_mask;   /* ctx->tex.active_mask: which texture coordinates to evaluate */
+    GLenum shade_model;         /* GL_PHONG_WIN selects per-fragment lighting */
+    bool lighting;
+    bool line_stipple, polygon_stipple;
+    GLint line_stipple_factor;  /* glLineStipple sets no dirty bit (api_state.c) */
+    GLushort line_stipple_pattern;
 } sgl_raster_key;
 
 struct sgl_raster_state {
@@ -132,6 +155,39 @@ struct sgl_raster_state {
     uint8_t *color_base;        /* address of pixel (0, 0) (bottom-left) in client memory */
     ptrdiff_t color_stride;     /* bytes from row y to row y + 1 (negative when y_up is false) */
     int clip[4];                /* x0, y0, x1, y1 (exclusive): framebuffer ∩ scissor box */
+    /* Attribute plumbing (raster.c): the attributes set up and evaluated, Z first, then the
+     * perspective-correct ones in SGL_ATTR_* order; attrs[0..nattr_nospec) is the same list
+     * without the secondary colour, used for primitives whose secondary colour is zero. */
+    uint8_t attrs[SGL_ATTR_COUNT];
+    int nattr, nattr_nospec;
+    bool quad_rows;             /* texturing: blocks cover whole 2x2 quads (row0 even, row1 odd) */
+    bool poly_stipple, line_stipple; /* GL_POLYGON_STIPPLE, GL_LINE_STIPPLE */
+    int stip_factor;            /* glLineStipple repeat factor, 1..256 */
+    uint16_t stip_pattern;
+    /* Line stipple counter (spec 3.4.2): carried from one segment of a strip or loop to the next,
+     * reset for a line that does not start where the previous one ended (raster_line.c). */
+    uint32_t stip_counter;
+    const sgl_vertex *stip_last; /* end vertex of the previous line */
+    const sgl_vertex *stip_first; /* start vertex of the first line of the current chain */
+    /* The colour stages (fragment.c) */
+    bool color_early;           /* colour before the stencil/depth tests (the alpha test reads it) */
+    bool phong, texture, color_sum; /* stages of the colour computation that run */
+    sgl_frag_fn fog;            /* NULL: fog off */
+    sgl_frag_fn alpha;          /* NULL: alpha test off (or always passes) */
+    float fog_color[3], fog_scale, fog_end, fog_density; /* fog parameters, see fragment.c */
+    float alpha_ref;            /* quantized reference, see fragment.c */
+    /* Stencil (fragment.c): NULL without the test or a stencil buffer */
+    sgl_frag_fn stencil;
+    uint8_t stencil_pass[256];  /* value -> test passes */
+    uint8_t stencil_tab[3][256];/* value -> new value after fail / zfail / zpass, writemask in */
+    bool stencil_keep[3];       /* the op leaves the value (skip the pass) */
+    /* Blending or logic op (fragment.c): NULL when off */
+    sgl_frag_fn blend;
+    sgl_read_fn read_dst;
+    int32_t cmax[4];            /* largest value of each channel in the framebuffer */
+    float cinv[4];              /* 1 / cmax */
+    int32_t bk[2][4][6];        /* blend factor coefficients, [src/dst][channel][term] */
+    int32_t bsign[2];           /* +1 / -1: ADD, SUBTRACT, REVERSE_SUBTRACT */
     sgl_setup setup;            /* the primitive being rasterized (too big for the stack) */
     sgl_frag_block block;       /* the block being shaded */
 };

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "fragment.h"
+#include "pixels.h"
 
 bool sgl_fb_bind(sgl_context *ctx, void *buffer, GLenum type, int width, int height)
 {
@@ -33,6 +34,12 @@ bool sgl_fb_bind(sgl_context *ctx, void *buffer, GLenum type, int width, int hei
             sgl_free(new_depth);
             return false;
         }
+    }
+    /* The accumulation buffer last: it replaces the old one itself once allocated. */
+    if (!sgl_accum_bind(ctx, width, height)) {
+        sgl_free(new_depth);
+        sgl_free(new_stencil);
+        return false;
     }
     if (new_depth || fb->depth_bits == 0) {
         sgl_free(depth);
@@ -60,6 +67,7 @@ void sgl_fb_free(sgl_context *ctx)
 {
     sgl_free(ctx->fb.depth);
     sgl_free(ctx->fb.stencil);
+    sgl_accum_free(ctx);
     ctx->fb.depth = NULL;
     ctx->fb.stencil = NULL;
     ctx->fb.alloc_w = ctx->fb.alloc_h = 0;
@@ -209,5 +217,191 @@ void sgl_fb_clear(sgl_context *ctx, GLbitfield mask)
         clear_depth(ctx, r);
     if ((mask & GL_STENCIL_BUFFER_BIT) && ctx->fb.stencil)
         clear_stencil(ctx, r);
-    /* GL_ACCUM_BUFFER_BIT: no accumulation buffer yet (ctx->fb.accum_bits is only recorded). */
+    if (mask & GL_ACCUM_BUFFER_BIT)
+        sgl_accum_clear(ctx, r); /* nothing without an accumulation buffer */
+}
+
+/* ---- Reads ----------------------------------------------------------------------------------------
+ * Colour pixels are kept as exact fractions v / max per channel (8-bit formats: max 255;
+ * RGB_565: 31, 63, 31); alpha is 1 when the buffer has none. */
+typedef struct fb_color {
+    int v[4];
+    int max[4];
+} fb_color;
+
+static const uint8_t *fb_pixel(const sgl_framebuffer *fb, int x, int y)
+{
+    size_t stride = (size_t)(fb->row_length > 0 ? fb->row_length : fb->width) *
+                    (size_t)fb->bytes_per_pixel;
+    int mem_row = fb->y_up ? y : fb->height - 1 - y;
+    return (const uint8_t *)fb->color + (size_t)mem_row * stride +
+           (size_t)x * (size_t)fb->bytes_per_pixel;
+}
+
+static fb_color fetch_color(const sgl_framebuffer *fb, int x, int y)
+{
+    const uint8_t *p = fb_pixel(fb, x, y);
+    fb_color s = {{0, 0, 0, 255}, {255, 255, 255, 255}};
+    switch (fb->format) {
+    case OSMESA_RGBA: s.v[0] = p[0]; s.v[1] = p[1]; s.v[2] = p[2]; s.v[3] = p[3]; break;
+    case OSMESA_BGRA: s.v[0] = p[2]; s.v[1] = p[1]; s.v[2] = p[0]; s.v[3] = p[3]; break;
+    case OSMESA_ARGB: s.v[0] = p[1]; s.v[1] = p[2]; s.v[2] = p[3]; s.v[3] = p[0]; break;
+    case OSMESA_RGB: s.v[0] = p[0]; s.v[1] = p[1]; s.v[2] = p[2]; break;
+    case OSMESA_BGR: s.v[0] = p[2]; s.v[1] = p[1]; s.v[2] = p[0]; break;
+    default: { /* OSMESA_RGB_565 */
+        uint16_t w;
+        memcpy(&w, p, 2);
+        s.v[0] = w >> 11;
+        s.v[1] = (w >> 5) & 63;
+        s.v[2] = w & 31;
+        s.max[0] = 31;
+        s.max[1] = 63;
+        s.max[2] = 31;
+        s.v[3] = 1;
+        s.max[3] = 1;
+        break;
+    }
+    }
+    return s;
+}
+
+void sgl_fb_read_color_values(const sgl_context *ctx, int x, int y, int n, sgl_pixel_value *out)
+{
+    for (int i = 0; i < n; i++) {
+        fb_color s = fetch_color(&ctx->fb, x + i, y);
+        for (int c = 0; c < 4; c++) {
+            sgl_pixel_value *v = &out[4 * i + c];
+            v->d = (double)s.v[c] / s.max[c];
+            /* Mesa multiplies by the reciprocal in float: 51 reads as 0.200000018, not 0.2f. */
+            v->f = (float)s.v[c] * (1.0f / (float)s.max[c]);
+            v->exact = s.max[c] == 255;
+            v->u32 = (uint32_t)s.v[c] * 16843009u; /* (2^32 - 1) / 255: bit replication */
+        }
+    }
+}
+
+void sgl_fb_read_depth_values(const sgl_context *ctx, int x, int y, int n, sgl_pixel_value *out)
+{
+    const sgl_framebuffer *fb = &ctx->fb;
+    for (int i = 0; i < n; i++) {
+        uint32_t z = sgl_fb_depth_get(fb, (size_t)y * (size_t)fb->width + (size_t)(x + i));
+        sgl_pixel_value *v = &out[i];
+        v->d = (double)z / (double)fb->depth_max;
+        v->f = (float)v->d;
+        v->exact = true;
+        /* Bit replication is round(z * (2^32 - 1) / depth_max) for these widths. */
+        v->u32 = fb->depth_bits == 32 ? z
+                 : fb->depth_bits == 24 ? (z << 8) | (z >> 16)
+                                        : z * 65537u;
+    }
+}
+
+void sgl_fb_read_rgba8_span(const sgl_context *ctx, int x, int y, int n, uint8_t *dst)
+{
+    const sgl_framebuffer *fb = &ctx->fb;
+    const uint8_t *p = fb_pixel(fb, x, y);
+    if (fb->format == OSMESA_RGBA) {
+        memcpy(dst, p, (size_t)n * 4u);
+        return;
+    }
+    int ro = fb->format == OSMESA_BGRA ? 2 : 1, go = fb->format == OSMESA_BGRA ? 1 : 2;
+    int bo = fb->format == OSMESA_BGRA ? 0 : 3, ao = fb->format == OSMESA_BGRA ? 3 : 0;
+    for (int i = 0; i < n; i++, p += 4, dst += 4) {
+        dst[0] = p[ro];
+        dst[1] = p[go];
+        dst[2] = p[bo];
+        dst[3] = p[ao];
+    }
+}
+
+/* Whether window pixel (x, y) lies in the bound framebuffer (64-bit: x + i may overflow int). */
+static bool fb_inside(const sgl_framebuffer *fb, int64_t x, int64_t y)
+{
+    return fb->color && x >= 0 && y >= 0 && x < fb->width && y < fb->height;
+}
+
+void sgl_fb_read_rgba(const sgl_context *ctx, int x, int y, int w, int h, float *out)
+{
+    const sgl_framebuffer *fb = &ctx->fb;
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            float *o = out + ((size_t)j * (size_t)w + (size_t)i) * 4;
+            int64_t px = (int64_t)x + i, py = (int64_t)y + j;
+            if (!fb_inside(fb, px, py)) {
+                o[0] = o[1] = o[2] = o[3] = 0.0f;
+                continue;
+            }
+            fb_color s = fetch_color(fb, (int)px, (int)py);
+            for (int c = 0; c < 4; c++)
+                o[c] = (float)s.v[c] * (1.0f / (float)s.max[c]);
+        }
+}
+
+void sgl_fb_read_depth(const sgl_context *ctx, int x, int y, int w, int h, float *out)
+{
+    const sgl_framebuffer *fb = &ctx->fb;
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            int64_t px = (int64_t)x + i, py = (int64_t)y + j;
+            float *o = out + (size_t)j * (size_t)w + (size_t)i;
+            if (!fb->depth || !fb_inside(fb, px, py)) {
+                *o = 0.0f;
+                continue;
+            }
+            uint32_t z = sgl_fb_depth_get(fb, (size_t)py * (size_t)fb->width + (size_t)px);
+            *o = (float)((double)z / (double)fb->depth_max);
+        }
+}
+
+void sgl_fb_read_stencil(const sgl_context *ctx, int x, int y, int w, int h, uint8_t *out)
+{
+    const sgl_framebuffer *fb = &ctx->fb;
+    for (int j = 0; j < h; j++)
+        for (int i = 0; i < w; i++) {
+            int64_t px = (int64_t)x + i, py = (int64_t)y + j;
+            uint8_t *o = out + (size_t)j * (size_t)w + (size_t)i;
+            *o = fb->stencil && fb_inside(fb, px, py)
+                     ? fb->stencil[(size_t)py * (size_t)fb->width + (size_t)px]
+                     : 0;
+        }
+}
+
+/* Colour write of n pixels of row y from x (inside the framebuffer), float RGBA in [0,1], with
+ * the colour mask: the stored value of each written channel becomes round(c * max). */
+void sgl_fb_write_rgba(sgl_context *ctx, int x, int y, int n, const float *rgba)
+{
+    sgl_framebuffer *fb = &ctx->fb;
+    const bool *cm = ctx->color_mask;
+    static const int8_t order[][4] = {
+        /* byte offsets of R, G, B, A per format (-1: not stored), as in clear_color */
+        {0, 1, 2, 3}, {2, 1, 0, 3}, {1, 2, 3, 0}, {0, 1, 2, -1}, {2, 1, 0, -1},
+    };
+    int f;
+    switch (fb->format) {
+    case OSMESA_RGBA: f = 0; break;
+    case OSMESA_BGRA: f = 1; break;
+    case OSMESA_ARGB: f = 2; break;
+    case OSMESA_RGB: f = 3; break;
+    case OSMESA_BGR: f = 4; break;
+    default: f = -1; break;
+    }
+    for (int i = 0; i < n; i++) {
+        uint8_t *p = (uint8_t *)fb_pixel(fb, x + i, y);
+        const float *c = rgba + 4 * i;
+        if (f >= 0) {
+            for (int k = 0; k < 4; k++)
+                if (cm[k] && order[f][k] >= 0)
+                    p[order[f][k]] = unorm8(c[k]);
+            continue;
+        }
+        uint16_t w; /* OSMESA_RGB_565 */
+        memcpy(&w, p, 2);
+        static const int shift[3] = {11, 5, 0}, max[3] = {31, 63, 31};
+        for (int k = 0; k < 3; k++)
+            if (cm[k]) {
+                uint16_t q = (uint16_t)lrintf(c[k] * (float)max[k]);
+                w = (uint16_t)((w & ~(max[k] << shift[k])) | (q << shift[k]));
+            }
+        memcpy(p, &w, 2);
+    }
 }

@@ -1,5 +1,5 @@
-/* light.c - per-vertex lighting: the lighting equation of the OpenGL 1.5 specification,
- * section 2.14.1, evaluated in eye space.
+/* light.c - the lighting equation of the OpenGL 1.5 specification, section 2.14.1, evaluated in
+ * eye space: per vertex here, and per fragment by phong.c (GL_PHONG_WIN) through the same shade().
  *
  * Precision: single-precision float throughout, as in Mesa, whose fixed-function vertex program
  * computes in float too. The results are clamped to [0,1] and later quantized to 8 bits, so the
@@ -125,15 +125,8 @@ void sgl_light_validate(sgl_context *ctx)
     }
 }
 
-/* State that is fixed for a whole call or batch, read from the context once. */
-typedef struct light_setup {
-    unsigned cm[2];         /* CM_* bits per face: properties taken from the vertex colour */
-    bool local_viewer;      /* GL_LIGHT_MODEL_LOCAL_VIEWER */
-    bool separate_specular; /* GL_SEPARATE_SPECULAR_COLOR */
-    bool mesa_zero_shininess; /* every shininess in use is 0: Mesa's special case, see shade() */
-} light_setup;
-
-static void get_setup(const sgl_context *ctx, light_setup *s)
+/* The state fixed for a batch of vertices or a block of fragments, read once. */
+void sgl_light_setup_get(const sgl_context *ctx, sgl_light_setup *s)
 {
     s->cm[0] = color_material_mask(ctx, 0);
     s->cm[1] = color_material_mask(ctx, 1);
@@ -159,7 +152,7 @@ static void get_setup(const sgl_context *ctx, light_setup *s)
  * of 1 (e.g. 0.74 at n.VPpli = 0.6). Measured on 400 random scenes to the 8-bit step; we copy it
  * so that images match. With two-sided lighting and a non-zero back shininess Mesa takes its
  * general path, where llvmpipe gives 0^0 = 0 and softpipe 1; we keep pow's 1 there. */
-static inline void shade(const sgl_context *ctx, const light_setup *s, int face,
+static inline void shade(const sgl_context *ctx, const sgl_light_setup *s, int face,
                          const float eye[4], const float normal[3], const float color[4],
                          float out_color[4], float out_spec[4])
 {
@@ -284,20 +277,27 @@ static inline void shade(const sgl_context *ctx, const light_setup *s, int face,
     out_spec[3] = 0.0f;
 }
 
+void sgl_light_shade(const sgl_context *ctx, const sgl_light_setup *s, int face,
+                     const float eye[4], const float normal[3], const float color[4],
+                     float out_color[4], float out_spec[4])
+{
+    shade(ctx, s, face, eye, normal, color, out_color, out_spec);
+}
+
 void sgl_light_eval(const sgl_context *ctx, int face, const float eye[4], const float normal[3],
                     const float color[4], float out_color[4], float out_spec[4])
 {
     assert(ctx && (face == 0 || face == 1) && eye && normal && color && out_color && out_spec);
-    light_setup s;
-    get_setup(ctx, &s);
+    sgl_light_setup s;
+    sgl_light_setup_get(ctx, &s);
     shade(ctx, &s, face, eye, normal, color, out_color, out_spec);
 }
 
 void sgl_light_vertices(const sgl_context *ctx, sgl_vertex *v, int n, const float (*color)[4])
 {
     assert(ctx && (n == 0 || (v && color)));
-    light_setup s;
-    get_setup(ctx, &s);
+    sgl_light_setup s;
+    sgl_light_setup_get(ctx, &s);
     if (ctx->light_model_two_side) {
         for (int i = 0; i < n; i++) {
             shade(ctx, &s, 0, v[i].eye, v[i].normal, color[i], v[i].color[0], v[i].spec[0]);

@@ -3,6 +3,7 @@
  * mode with edge flags and polygon offset, before the rasterizer. */
 #include "clip.h"
 #include "raster.h"
+#include "select.h"
 #include "vertex.h"
 
 #include <math.h>
@@ -10,6 +11,34 @@
 /* Edge bits of a triangle (a, b, c): which of a-b, b-c, c-a are boundary edges of the original
  * polygon (drawn in GL_LINE mode; their start vertex is drawn in GL_POINT mode). */
 enum { E_AB = 1, E_BC = 2, E_CA = 4, E_ALL = 7 };
+
+/* Where assembled primitives go: the rasterizer, or in GL_SELECT / GL_FEEDBACK mode select.c
+ * (one test per primitive, not per fragment). */
+static void emit_triangle(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b,
+                          const sgl_vertex *c, const sgl_prim_attr *pa)
+{
+    if (ctx->render_mode == GL_RENDER)
+        sgl_raster_triangle(ctx, a, b, c, pa);
+    else
+        sgl_select_triangle(ctx, a, b, c, pa);
+}
+
+static void emit_line(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b,
+                      const sgl_prim_attr *pa)
+{
+    if (ctx->render_mode == GL_RENDER)
+        sgl_raster_line(ctx, a, b, pa);
+    else
+        sgl_select_line(ctx, a, b, pa);
+}
+
+static void emit_point(sgl_context *ctx, const sgl_vertex *v, const sgl_prim_attr *pa)
+{
+    if (ctx->render_mode == GL_RENDER)
+        sgl_raster_point(ctx, v, pa);
+    else
+        sgl_select_point(ctx, v, pa);
+}
 
 /* Polygon offset (spec 3.5.5): o = m * factor + r * units, with m the larger window-space depth
  * slope and r the smallest resolvable depth difference of the depth buffer, 1 / (2^bits - 1). */
@@ -81,17 +110,17 @@ static void render_polygon(sgl_context *ctx, sgl_vertex *const *v, int n, const 
     switch (mode) {
     case GL_FILL:
         for (int i = 1; i + 1 < n; i++)
-            sgl_raster_triangle(ctx, v[0], v[i], v[i + 1], &pa);
+            emit_triangle(ctx, v[0], v[i], v[i + 1], &pa);
         break;
     case GL_LINE:
         for (int i = 0; i < n; i++)
             if (v[i]->edge)
-                sgl_raster_line(ctx, v[i], v[(i + 1) % n], &pa);
+                emit_line(ctx, v[i], v[(i + 1) % n], &pa);
         break;
     default: /* GL_POINT */
         for (int i = 0; i < n; i++)
             if (v[i]->edge)
-                sgl_raster_point(ctx, v[i], &pa);
+                emit_point(ctx, v[i], &pa);
         break;
     }
 }
@@ -113,7 +142,7 @@ static void triangle(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b,
         pa.face = face;
         pa.flat = ctx->derived.flat ? provoking : NULL;
         pa.depth_offset = ctx->derived.offset[face] ? polygon_offset(ctx, a, b, c, area2) : 0.0f;
-        sgl_raster_triangle(ctx, a, b, c, &pa);
+        emit_triangle(ctx, a, b, c, &pa);
         return;
     }
     /* Working copies carry the edge flags of this triangle's edges. */
@@ -141,7 +170,7 @@ static void line(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b)
     if (a->clipmask & b->clipmask)
         return;
     if (!(a->clipmask | b->clipmask)) {
-        sgl_raster_line(ctx, a, b, &pa);
+        emit_line(ctx, a, b, &pa);
         return;
     }
     sgl_vertex ca = *a, cb = *b;
@@ -149,7 +178,7 @@ static void line(sgl_context *ctx, const sgl_vertex *a, const sgl_vertex *b)
         sgl_vertex flat = *b; /* keep the provoking colour even if b was clipped */
         if (pa.flat)
             pa.flat = &flat;
-        sgl_raster_line(ctx, &ca, &cb, &pa);
+        emit_line(ctx, &ca, &cb, &pa);
     }
 }
 
@@ -158,7 +187,7 @@ static void point(sgl_context *ctx, const sgl_vertex *v)
     if (v->clipmask)
         return; /* a point is clipped when its centre is outside (spec 2.12) */
     sgl_prim_attr pa = {0, NULL, 0.0f};
-    sgl_raster_point(ctx, v, &pa);
+    emit_point(ctx, v, &pa);
 }
 
 void sgl_prim_draw_part(sgl_context *ctx, GLenum mode, const sgl_vertex *verts,

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "attrib.h"
 #include "fragment.h"
 
 bool sgl_raster_init(sgl_context *ctx)
@@ -40,7 +41,54 @@ static sgl_raster_key current_key(const sgl_context *ctx)
     k.depth_func = ctx->depth_func;
     for (int i = 0; i < 4; i++)
         k.color_mask[i] = ctx->color_mask[i];
+    k.stencil = ctx->fb.stencil;
+    k.tex_active_mask = ctx->tex.active_mask;
+    k.shade_model = ctx->shade_model;
+    k.lighting = ctx->lighting;
+    k.line_stipple = ctx->line_stipple;
+    k.polygon_stipple = ctx->polygon_stipple;
+    k.line_stipple_factor = ctx->line_stipple_factor;
+    k.line_stipple_pattern = ctx->line_stipple_pattern;
     return k;
+}
+
+/* Which attributes are interpolated, from the state (spec 3.8-3.10 say which stage reads
+ * what): window z and the primary colour always; the fog coordinate with GL_FOG on; s, t, r, q of
+ * every unit that samples; eye position and normal for per-fragment lighting (GL_PHONG_WIN,
+ * which also computes the secondary colour itself); the secondary colour when the colour sum
+ * can add it (GL_COLOR_SUM, or lighting, which always sums: spec 3.9), listed last so that the
+ * list without it is a prefix. */
+static void choose_attrs(sgl_context *ctx)
+{
+    struct sgl_raster_state *rs = ctx->raster;
+    int n = 0;
+    rs->attrs[n++] = SGL_ATTR_Z;
+    for (int c = 0; c < 4; c++)
+        rs->attrs[n++] = (uint8_t)(SGL_ATTR_R + c);
+    if (sgl_enable_extra_get(ctx, GL_FOG))
+        rs->attrs[n++] = SGL_ATTR_FOG;
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
+        if ((ctx->tex.active_mask >> u) & 1u)
+            for (int c = 0; c < 4; c++)
+                rs->attrs[n++] = (uint8_t)(SGL_ATTR_TEX(u) + c);
+    rs->phong = ctx->shade_model == GL_PHONG_WIN && ctx->lighting;
+    if (rs->phong)
+        for (int c = 0; c < 3; c++) {
+            rs->attrs[n++] = (uint8_t)(SGL_ATTR_EYE + c);
+            rs->attrs[n++] = (uint8_t)(SGL_ATTR_NX + c);
+        }
+    rs->nattr_nospec = n;
+    rs->color_sum = sgl_enable_extra_get(ctx, GL_COLOR_SUM) || ctx->lighting;
+    if (rs->color_sum && !rs->phong)
+        for (int c = 0; c < 3; c++)
+            rs->attrs[n++] = (uint8_t)(SGL_ATTR_SR + c);
+    rs->nattr = n;
+    /* Texture LOD differences need values for whole 2x2 quads. */
+    rs->quad_rows = ctx->tex.active_mask != 0;
+    rs->poly_stipple = ctx->polygon_stipple;
+    rs->line_stipple = ctx->line_stipple;
+    rs->stip_factor = ctx->line_stipple_factor;
+    rs->stip_pattern = ctx->line_stipple_pattern;
 }
 
 void sgl_raster_validate(sgl_context *ctx)
@@ -63,6 +111,7 @@ void sgl_raster_validate(sgl_context *ctx)
         rs->color_base = (uint8_t *)fb->color + (ptrdiff_t)(fb->height - 1) * stride;
         rs->color_stride = -stride;
     }
+    choose_attrs(ctx);
     sgl_fragment_validate(ctx);
     rs->valid = true;
 }
@@ -91,9 +140,9 @@ bool sgl_raster_begin(sgl_context *ctx)
     rs->clip[1] = y0;
     rs->clip[2] = x1;
     rs->clip[3] = y1;
-    /* Nothing to do when no stage writes anything (colour mask all off, no depth test); the
-     * stencil stage, when it comes, joins this test. */
-    return x0 < x1 && y0 < y1 && (rs->write || rs->depth);
+    /* Nothing to do when no stage writes anything (colour mask all off, no depth test, no
+     * stencil test). */
+    return x0 < x1 && y0 < y1 && (rs->write || rs->depth || rs->stencil);
 }
 
 /* ---- Attribute planes ------------------------------------------------------------------------ */
@@ -121,8 +170,12 @@ static sgl_plane plane_const(double a)
     return p;
 }
 
-/* Per-vertex values of the interpolated attributes, in SGL_ATTR_* order. */
-static void vertex_attrs(const sgl_vertex *v, const sgl_prim_attr *pa, float out[SGL_ATTR_COUNT])
+/* Per-vertex values of the interpolated attributes, in SGL_ATTR_* order. Flat shading replaces
+ * the colours only. Z and the colours always; the others (fog, texture coordinates, Phong
+ * inputs) only when the list has any, since copying all 36 values per vertex measurably slows
+ * small triangles (tiny500k: +5% instructions). */
+static void vertex_attrs(const struct sgl_raster_state *rs, const sgl_vertex *v,
+                         const sgl_prim_attr *pa, float out[SGL_ATTR_COUNT])
 {
     const sgl_vertex *cv = pa->flat ? pa->flat : v;
     out[SGL_ATTR_Z] = v->win[2] + pa->depth_offset;
@@ -130,6 +183,29 @@ static void vertex_attrs(const sgl_vertex *v, const sgl_prim_attr *pa, float out
         out[SGL_ATTR_R + c] = cv->color[pa->face][c];
     for (int c = 0; c < 3; c++)
         out[SGL_ATTR_SR + c] = cv->spec[pa->face][c];
+    if (rs->nattr_nospec <= 5) /* Z, R, G, B, A */
+        return;
+    out[SGL_ATTR_FOG] = v->fog;
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
+        for (int c = 0; c < 4; c++)
+            out[SGL_ATTR_TEX(u) + c] = v->tex[u][c];
+    for (int c = 0; c < 3; c++) {
+        out[SGL_ATTR_EYE + c] = v->eye[c];
+        out[SGL_ATTR_NX + c] = v->normal[c];
+    }
+}
+
+/* Attributes whose value is the provoking vertex's under flat shading. */
+static bool is_color_attr(int k)
+{
+    return k >= SGL_ATTR_R && k <= SGL_ATTR_SB;
+}
+
+/* How many entries of the attribute list a primitive evaluates: the secondary colour (last in
+ * the list) only when the colour sum is on and some vertex has a non-zero one. */
+static int prim_nattr(const struct sgl_raster_state *rs, bool has_spec)
+{
+    return has_spec ? rs->nattr : rs->nattr_nospec;
 }
 
 /* 1/w of a vertex, or 1 when it is unusable (clipping keeps w > 0; this only guards against
@@ -153,16 +229,17 @@ static float vertex_q(const sgl_vertex *v)
 void sgl_setup_planes(sgl_context *ctx, sgl_setup *s, const sgl_vertex *const v[3],
                       const float pos[3][2], const sgl_prim_attr *pa)
 {
-    (void)ctx;
+    const struct sgl_raster_state *rs = ctx->raster;
     float a[3][SGL_ATTR_COUNT];
     float q[3];
     for (int i = 0; i < 3; i++) {
-        vertex_attrs(v[i], pa, a[i]);
+        vertex_attrs(rs, v[i], pa, a[i]);
         q[i] = vertex_q(v[i]);
     }
-    s->has_spec = any_spec(a, 3);
+    ctx->raster->block.face = pa->face;
+    s->has_spec = rs->nattr > rs->nattr_nospec && any_spec(a, 3);
     /* Without a secondary colour its planes are never evaluated (see shade_block): skip them. */
-    int nattr = s->has_spec ? SGL_ATTR_FOG : SGL_ATTR_SR;
+    int nattr = prim_nattr(rs, s->has_spec);
     /* Window z is affine in window x, y (it is produced by the viewport transform after the
      * divide), so it gets a plain plane. */
     s->plane[SGL_ATTR_Z] = plane3(pos, a[0][SGL_ATTR_Z], a[1][SGL_ATTR_Z], a[2][SGL_ATTR_Z]);
@@ -172,63 +249,69 @@ void sgl_setup_planes(sgl_context *ctx, sgl_setup *s, const sgl_vertex *const v[
          * divides per pixel (spec section 3.5.1, equation 3.6). */
         s->q = plane3(pos, q[0], q[1], q[2]);
         /* The traversal divides every perspective attribute by the interpolated 1/w, so a
-         * flat (constant) attribute c gets the plane of c/w, not of c: it then comes out as c. */
-        for (int k = SGL_ATTR_PERSP_FIRST; k < nattr; k++) {
-            const int j1 = pa->flat ? 0 : 1, j2 = pa->flat ? 0 : 2;
-            s->plane[k] = plane3(pos, (double)a[0][k] * q[0], (double)a[j1][k] * q[1],
-                                 (double)a[j2][k] * q[2]);
+         * flat (constant) attribute c gets the plane of c/w, not of c: it then comes out as c
+         * (flat colours are the same at the three vertices, see vertex_attrs). */
+        for (int i = 1; i < nattr; i++) {
+            int k = rs->attrs[i];
+            s->plane[k] = plane3(pos, (double)a[0][k] * q[0], (double)a[1][k] * q[1],
+                                 (double)a[2][k] * q[2]);
         }
     } else {
         /* Equal w (orthographic, or a face parallel to the screen): perspective correction is
          * the identity, interpolate directly. */
         s->q = plane_const(1.0);
-        for (int k = SGL_ATTR_PERSP_FIRST; k < nattr; k++)
-            s->plane[k] = pa->flat ? plane_const(a[0][k])
-                                   : plane3(pos, a[0][k], a[1][k], a[2][k]);
+        for (int i = 1; i < nattr; i++) {
+            int k = rs->attrs[i];
+            s->plane[k] = pa->flat && is_color_attr(k) ? plane_const(a[0][k])
+                                                       : plane3(pos, a[0][k], a[1][k], a[2][k]);
+        }
     }
+}
+
+/* a(u) = A0 + (A1 - A0) * (u - u0) / du, as a plane in x or y. */
+static void line_plane(sgl_plane *p, double w0, double w1, double u0, double du, bool xmajor)
+{
+    double d = (w1 - w0) / du;
+    p->a0 = w0 - d * u0;
+    p->dadx = xmajor ? d : 0.0;
+    p->dady = xmajor ? 0.0 : d;
 }
 
 void sgl_setup_planes_line(sgl_context *ctx, sgl_setup *s, const sgl_vertex *v0,
                            const sgl_vertex *v1, double u0, double du, bool xmajor,
                            const sgl_prim_attr *pa)
 {
-    (void)ctx;
+    const struct sgl_raster_state *rs = ctx->raster;
     float a[2][SGL_ATTR_COUNT];
     float q[2] = {vertex_q(v0), vertex_q(v1)};
-    vertex_attrs(v0, pa, a[0]);
-    vertex_attrs(v1, pa, a[1]);
-    s->has_spec = any_spec(a, 2);
+    vertex_attrs(rs, v0, pa, a[0]);
+    vertex_attrs(rs, v1, pa, a[1]);
+    ctx->raster->block.face = pa->face;
+    s->has_spec = rs->nattr > rs->nattr_nospec && any_spec(a, 2);
     s->perspective = q[0] != q[1];
-    /* a(u) = A0 + (A1 - A0) * (u - u0) / du, as a plane in x or y. */
-    double w0[SGL_ATTR_COUNT + 1], w1[SGL_ATTR_COUNT + 1];
-    for (int k = 0; k < SGL_ATTR_FOG; k++) {
+    int nattr = prim_nattr(rs, s->has_spec);
+    for (int i = 0; i < nattr; i++) {
+        int k = rs->attrs[i];
         bool persp = s->perspective && k >= SGL_ATTR_PERSP_FIRST;
-        bool flat = pa->flat && k >= SGL_ATTR_PERSP_FIRST;
-        w0[k] = persp ? (double)a[0][k] * q[0] : a[0][k];
-        /* flat: the first vertex's value at both ends (divided by w like the others) */
-        float a1 = flat ? a[0][k] : a[1][k];
-        w1[k] = persp ? (double)a1 * q[1] : a1;
+        /* flat colours: the same value at both ends (vertex_attrs), divided by w like others */
+        line_plane(&s->plane[k], persp ? (double)a[0][k] * q[0] : a[0][k],
+                   persp ? (double)a[1][k] * q[1] : a[1][k], u0, du, xmajor);
     }
-    w0[SGL_ATTR_FOG] = s->perspective ? q[0] : 1.0;
-    w1[SGL_ATTR_FOG] = s->perspective ? q[1] : 1.0;
-    for (int k = 0; k <= SGL_ATTR_FOG; k++) {
-        sgl_plane *p = k < SGL_ATTR_FOG ? &s->plane[k] : &s->q;
-        double d = (w1[k] - w0[k]) / du;
-        p->a0 = w0[k] - d * u0;
-        p->dadx = xmajor ? d : 0.0;
-        p->dady = xmajor ? 0.0 : d;
-    }
+    line_plane(&s->q, s->perspective ? q[0] : 1.0, s->perspective ? q[1] : 1.0, u0, du, xmajor);
 }
 
 void sgl_setup_planes_const(sgl_context *ctx, sgl_setup *s, const sgl_vertex *v,
                             const sgl_prim_attr *pa)
 {
-    (void)ctx;
+    const struct sgl_raster_state *rs = ctx->raster;
     float a[SGL_ATTR_COUNT];
-    vertex_attrs(v, pa, a);
-    s->has_spec = any_spec((const float (*)[SGL_ATTR_COUNT])&a, 1);
-    for (int k = 0; k < SGL_ATTR_FOG; k++)
-        s->plane[k] = plane_const(a[k]);
+    vertex_attrs(rs, v, pa, a);
+    ctx->raster->block.face = pa->face;
+    s->has_spec = rs->nattr > rs->nattr_nospec &&
+                  any_spec((const float (*)[SGL_ATTR_COUNT])&a, 1);
+    int nattr = prim_nattr(rs, s->has_spec);
+    for (int i = 0; i < nattr; i++)
+        s->plane[rs->attrs[i]] = plane_const(a[rs->attrs[i]]);
     s->q = plane_const(1.0);
     s->perspective = false;
 }
@@ -316,9 +399,47 @@ static void eval_plane(const sgl_plane *p, int bx, int by, int r0, int r1, float
     }
 }
 
+/* Coverage of the stipples over the block at (bx, by) (bx, by multiples of 8). */
+static uint64_t stipple_mask(const sgl_context *ctx, const sgl_setup *s, int bx, int by)
+{
+    uint64_t m = ~(uint64_t)0;
+    if (s->poly_stipple) {
+        /* Pattern row y mod 32, bit x mod 32: the block's 8 columns are one byte of a row. */
+        m = 0;
+        for (int j = 0; j < SGL_BLOCK; j++) {
+            uint32_t row = ctx->polygon_stipple_pattern[(by + j) & 31];
+            m |= (uint64_t)((row >> (bx & 31)) & 0xffu) << (j * SGL_BLOCK);
+        }
+    }
+    if (s->line_stipple) {
+        const struct sgl_raster_state *rs = ctx->raster;
+        uint64_t lm = 0;
+        for (int i = 0; i < SGL_BLOCK; i++) {
+            int64_t u = (s->stip_xmajor ? bx : by) + i;
+            /* Pixels before the first one drawn are not covered anyway: any bit will do. */
+            int64_t k = (int64_t)s->stip_k0 + s->stip_dir * (u - s->stip_u0);
+            uint32_t kk = (uint32_t)(k < 0 ? 0 : k);
+            bool on = (rs->stip_pattern >> ((kk / (uint32_t)rs->stip_factor) & 15u)) & 1u;
+            if (!on)
+                continue;
+            if (s->stip_xmajor)
+                lm |= 0x0101010101010101ull << i;
+            else
+                lm |= (uint64_t)0xff << (i * SGL_BLOCK);
+        }
+        m &= lm;
+    }
+    return m;
+}
+
 static void shade_block(sgl_context *ctx, const sgl_setup *s, int bx, int by, uint64_t mask)
 {
     sgl_frag_block *b = &ctx->raster->block;
+    if (s->poly_stipple || s->line_stipple) {
+        mask &= stipple_mask(ctx, s, bx, by);
+        if (!mask)
+            return;
+    }
     b->x = bx;
     b->y = by;
     b->mask = mask;
@@ -329,21 +450,30 @@ static void shade_block(sgl_context *ctx, const sgl_setup *s, int bx, int by, ui
         r0++;
     while (!((mask >> (r1 * SGL_BLOCK)) & 0xff))
         r1--;
+    const struct sgl_raster_state *rs = ctx->raster;
+    if (rs->quad_rows) {
+        /* Texturing: whole 2x2 quads, so every live fragment has its quad's neighbours. */
+        r0 &= ~1;
+        r1 |= 1;
+    }
     b->row0 = r0;
     b->row1 = r1;
     /* Without a secondary colour its planes are skipped (and the colour sum ignores them). */
-    int nattr = s->has_spec ? SGL_ATTR_FOG : SGL_ATTR_SR;
-    for (int k = 0; k < nattr; k++)
-        eval_plane(&s->plane[k], bx, by, r0, r1, b->attr[k]);
+    int nattr = prim_nattr(rs, s->has_spec);
+    for (int i = 0; i < nattr; i++)
+        eval_plane(&s->plane[rs->attrs[i]], bx, by, r0, r1, b->attr[rs->attrs[i]]);
     if (s->perspective) {
         float w[SGL_BLOCK_PIXELS];
         int p0 = r0 * SGL_BLOCK, p1 = (r1 + 1) * SGL_BLOCK;
         eval_plane(&s->q, bx, by, r0, r1, w);
         for (int p = p0; p < p1; p++)
             w[p] = 1.0f / w[p];
-        for (int k = SGL_ATTR_PERSP_FIRST; k < nattr; k++)
+        /* attrs[0] is Z, affine in screen space; all others are divided. */
+        for (int i = 1; i < nattr; i++) {
+            float *a = b->attr[rs->attrs[i]];
             for (int p = p0; p < p1; p++)
-                b->attr[k][p] *= w[p];
+                a[p] *= w[p];
+        }
     }
     sgl_fragment_block(ctx, b);
 }

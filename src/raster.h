@@ -4,6 +4,7 @@
 #define SGL_RASTER_H
 
 #include "context.h"
+#include "pixel.h"
 
 /* How one primitive is to be rasterized, decided by primitive assembly (prim.c). */
 typedef struct sgl_prim_attr {
@@ -34,5 +35,25 @@ bool sgl_fb_bind(sgl_context *ctx, void *buffer, GLenum type, int width, int hei
 void sgl_fb_free(sgl_context *ctx);
 /* glClear: mask already validated; honours scissor, colour mask, depth mask, stencil writemask. */
 void sgl_fb_clear(sgl_context *ctx, GLbitfield mask);
+
+/* Framebuffer reads. Window coordinates, rows bottom first, out row-major w wide. */
+/* Colour of window pixels (x..x+w-1, y..y+h-1) as float RGBA [0,1] (v * (1 / max) in float, as
+   Mesa), rows bottom first; pixels outside the framebuffer read as 0. */
+void sgl_fb_read_rgba(const sgl_context *ctx, int x, int y, int w, int h, float *out);
+/* Depth of the same as floats in [0,1] (0 outside / without depth buffer). */
+void sgl_fb_read_depth(const sgl_context *ctx, int x, int y, int w, int h, float *out);
+/* Stencil values of the same (0 outside / without stencil buffer). */
+void sgl_fb_read_stencil(const sgl_context *ctx, int x, int y, int w, int h, uint8_t *out);
+/* Exact forms for glReadPixels, n pixels of row y from x, all inside the framebuffer:
+   colour as 4 values per pixel (R, G, B, A; A = 1 without alpha), depth 1 value per pixel
+   (requires a depth buffer). */
+void sgl_fb_read_color_values(const sgl_context *ctx, int x, int y, int n, sgl_pixel_value *out);
+void sgl_fb_read_depth_values(const sgl_context *ctx, int x, int y, int n, sgl_pixel_value *out);
+/* n pixels of row y from x as RGBA bytes (4-byte framebuffer formats only), all inside. */
+void sgl_fb_read_rgba8_span(const sgl_context *ctx, int x, int y, int n, uint8_t *dst);
+/* Write n pixels of row y from x (inside the framebuffer) from float RGBA in [0,1], rounding
+   to the buffer's bits, honouring the colour mask (glAccum GL_RETURN: no other fragment
+   operation applies). */
+void sgl_fb_write_rgba(sgl_context *ctx, int x, int y, int n, const float *rgba);
 
 #endif

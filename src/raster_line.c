@@ -81,8 +81,33 @@ void sgl_raster_line(sgl_context *ctx, const sgl_vertex *v0, const sgl_vertex *v
         first = -l - 1;
         last = -f - 1;
     }
+    /* Line stipple (spec 3.4.2): the counter advances by one per pixel along the major axis
+     * from the first vertex; it carries over from one segment to the next of a strip or loop
+     * (recognized as a line starting at the vertex the previous one ended at, the same
+     * sgl_vertex, unless that chain closed a loop there) and restarts at 0 for any other line,
+     * which is every line of GL_LINES and the first of each glBegin. (Indexed GL_LINES that
+     * reuse the previous end vertex continue the pattern; llvmpipe restarts it.) A zero-length
+     * or empty line does not advance it. */
+    struct sgl_raster_state *rs = ctx->raster;
+    sgl_setup *s = &ctx->raster->setup;
+    s->line_stipple = rs->line_stipple;
+    s->poly_stipple = false;
+    if (rs->line_stipple) {
+        if (v0 != rs->stip_last || rs->stip_last == rs->stip_first) {
+            rs->stip_counter = 0;
+            rs->stip_first = v0;
+        }
+        rs->stip_last = v1;
+    }
     if (first > last)
         return;
+    if (rs->line_stipple) {
+        s->stip_xmajor = xmajor;
+        s->stip_dir = u1 > u0 ? 1 : -1;
+        s->stip_u0 = u1 > u0 ? first : last;
+        s->stip_k0 = rs->stip_counter;
+        rs->stip_counter += (uint32_t)(last - first + 1);
+    }
     float fw = floorf(ctx->line_width + 0.5f);
     double half = (fw < 1.0f ? 1.0 : fw > SGL_MAX_LINE_WIDTH ? SGL_MAX_LINE_WIDTH : fw) * 0.5;
     /* The parallelogram spans the drawn columns exactly (its ends lie on pixel boundaries, never
@@ -98,7 +123,6 @@ void sgl_raster_line(sgl_context *ctx, const sgl_vertex *v0, const sgl_vertex *v
     }
     int64_t ua = first * SGL_FIXED_ONE, ub = (last + 1) * SGL_FIXED_ONE;
     int64_t su0 = xmajor ? sx0 : sy0, sm0 = xmajor ? sy0 : sx0;
-    sgl_setup *s = &ctx->raster->setup;
     s->nedges = 4;
     if (xmajor) {
         /* Counter-clockwise: bottom edge rightwards, right end up, top edge leftwards, left end

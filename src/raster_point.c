@@ -45,5 +45,6 @@ void sgl_raster_point(sgl_context *ctx, const sgl_vertex *v, const sgl_prim_attr
     if (!sgl_setup_edges(ctx, s, X, Y, 4))
         return;
     sgl_setup_planes_const(ctx, s, v, pa);
+    s->poly_stipple = s->line_stipple = false;
     sgl_raster_traverse(ctx, s);
 }

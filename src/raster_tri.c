@@ -46,5 +46,7 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_vertex *v0, const sgl_verte
             pos[i][1] = (float)Y[i] / (float)SGL_FIXED_ONE;
         }
     sgl_setup_planes(ctx, s, v, pos, pa);
+    s->poly_stipple = ctx->raster->poly_stipple; /* filled polygons only (spec 3.5.2) */
+    s->line_stipple = false;
     sgl_raster_traverse(ctx, s);
 }

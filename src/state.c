@@ -2,6 +2,7 @@
  * state tables), and the context's own allocations. */
 #include "alloc.h"
 #include "context.h"
+#include "pixel.h"
 #include "matrix.h"
 
 #include <stdlib.h>
@@ -32,6 +33,7 @@ bool sgl_state_alloc(sgl_context *ctx)
               stack_alloc(&ctx->projection, SGL_MAX_PROJECTION_DEPTH);
     for (int u = 0; ok && u < SGL_MAX_TEXTURE_UNITS; u++)
         ok = stack_alloc(&ctx->texture[u], SGL_MAX_TEXTURE_DEPTH);
+    ok = ok && sgl_tex_alloc(ctx); /* texture names and default objects (texture.c) */
     return ok;
 }
 
@@ -41,6 +43,7 @@ void sgl_state_free(sgl_context *ctx)
     sgl_free(ctx->projection.m);
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
         sgl_free(ctx->texture[u].m);
+    sgl_tex_free(ctx); /* texture objects and names (texture.c) */
 
     ctx->modelview.m = ctx->projection.m = NULL;
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
@@ -179,12 +182,38 @@ void sgl_state_init(sgl_context *ctx)
     ctx->scissor_test = false;
     ctx->stencil_writemask = 0xffu; /* all bits of the 8-bit stencil buffer (reads back 255) */
     ctx->dither = true;
+    /* Fog, alpha, stencil, blend, logic op, polygon stipple (api_fragment.c). */
+    ctx->fog.mode = GL_EXP;
+    ctx->fog.density = 1;
+    ctx->fog.start = 0;
+    ctx->fog.end = 1;
+    ctx->fog.index = 0;
+    set4(ctx->fog.color, 0, 0, 0, 0);
+    ctx->fog.coord_src = GL_FRAGMENT_DEPTH;
+    ctx->alpha_func = GL_ALWAYS;
+    ctx->alpha_ref = 0;
+    ctx->stencil_func = GL_ALWAYS;
+    ctx->stencil_ref = 0;
+    ctx->stencil_value_mask = 0xffu; /* all bits of the 8-bit stencil buffer, as the writemask */
+    ctx->stencil_fail = ctx->stencil_zfail = ctx->stencil_zpass = GL_KEEP;
+    ctx->blend_src_rgb = ctx->blend_src_alpha = GL_ONE;
+    ctx->blend_dst_rgb = ctx->blend_dst_alpha = GL_ZERO;
+    ctx->blend_eq_rgb = ctx->blend_eq_alpha = GL_FUNC_ADD;
+    set4(ctx->blend_color, 0, 0, 0, 0);
+    ctx->logic_op = GL_COPY;
+    for (int i = 0; i < 32; i++)
+        ctx->polygon_stipple_pattern[i] = 0xffffffffu;
 
     ctx->hint_perspective = ctx->hint_point_smooth = ctx->hint_line_smooth =
         ctx->hint_polygon_smooth = ctx->hint_fog = GL_DONT_CARE;
+    ctx->hint_phong = GL_DONT_CARE; /* GL_PHONG_HINT_WIN */
 
     pixel_store_init(&ctx->pack);
     pixel_store_init(&ctx->unpack);
+    sgl_pixel_state_init(ctx); /* pixel transfer, zoom (pixel.c) */
+    sgl_tex_state_init(ctx);   /* unit bindings, environments, texgen (texture.c) */
+    ctx->render_mode = GL_RENDER; /* selection and feedback state otherwise start zeroed */
+    ctx->feedback.type = GL_2D;   /* GL_FEEDBACK_BUFFER_TYPE (select.c) */
 
     sgl_vertex_arrays *va = &ctx->arrays;
     array_init(&va->vertex, 4, GL_FLOAT);

@@ -6,6 +6,7 @@
 
 #include <GL/gl.h>
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 /* GL_MAX_TEXTURE_UNITS: units with their own coordinates, matrix, environment and bindings. */
@@ -26,7 +27,9 @@ enum { SGL_TEX_1D, SGL_TEX_2D, SGL_TEX_TARGETS };
  * ALPHA texture differently from an RGBA one). Depth images store one float in [0,1] per texel.
  * Texels are row-major, bottom row (t = 0) first, and include the border: texel (i, j) of the
  * image proper (0 <= i < width, 0 <= j < height) is at index (j + border) * (width + 2 border)
- * + (i + border); i = -1 and i = width are border texels when border == 1. */
+ * + (i + border); i = -1 and i = width are border texels when border == 1. A 1D image has
+ * height 1 and the same layout: with a border it has 3 rows, the image in the middle one (j = 0)
+ * and the rows j = -1 and j = 1 zero (never sampled). */
 typedef struct sgl_tex_image {
     int width, height;       /* without the border; 0: the level is not defined */
     int border;              /* 0 or 1 */
@@ -86,6 +89,84 @@ typedef struct sgl_tex_unit {
     sgl_texgen gen[4];       /* S, T, R, Q */
 } sgl_tex_unit;
 
+/* ---- texture_sample.c / texture_env.c (texsample): derived sampling and environment state ---
+ * Chosen per unit from the unit's object and environment the first time a block is textured
+ * after either changed: sgl_texture_block compares a small key (sgl_tex_frag_key) per block, so
+ * a state change that forgot its dirty bit cannot leave stale function pointers, and the
+ * per-fragment loops run through function pointers with no GL state tests. */
+struct sgl_frag_block;
+struct sgl_tex_sampler;
+/* Texel (i, j) of img (image coordinates; -1 and width are border texels, or the border colour
+ * when the image has none) as RGBA in [0,1]; depth textures compare against r first when
+ * GL_COMPARE_R_TO_TEXTURE is on and return the result (or the depth) in all four channels. */
+typedef void (*sgl_tex_texel_fn)(const struct sgl_tex_sampler *sp, const sgl_tex_image *img,
+                                 int i, int j, float r, float out[4]);
+/* Wrap of a normalized coordinate for a level of `size` texels: NEAREST gives one texel index,
+ * LINEAR two and the weight of the second (spec 3.8.8). */
+typedef int (*sgl_tex_wrap_near_fn)(float s, int size);
+typedef void (*sgl_tex_wrap_lin_fn)(float s, int size, int *i0, int *i1, float *w);
+/* Filter one fragment at level-of-detail lambda (already biased and clamped). */
+typedef void (*sgl_tex_filter_fn)(const struct sgl_tex_sampler *sp, float lambda, float s,
+                                  float t, float r, float out[4]);
+/* Sample every quad of a block that holds a live fragment into out[channel][fragment]. */
+typedef void (*sgl_tex_block_fn)(const struct sgl_tex_sampler *sp,
+                                 const struct sgl_frag_block *b, float out[4][64]);
+
+typedef struct sgl_tex_sampler {
+    const sgl_texture_object *obj;
+    int attr;                /* SGL_ATTR_TEX(unit) */
+    bool is_1d;              /* t is ignored and rho has no t term */
+    bool need_lambda;        /* min and mag filters differ: LOD decides */
+    float bias;              /* unit GL_TEXTURE_LOD_BIAS, clamped to +-SGL_MAX_TEXTURE_LOD_BIAS */
+    float min_lod, max_lod;  /* object GL_TEXTURE_MIN_LOD / MAX_LOD */
+    float c;                 /* magnification/minification switch point (spec 3.8.9) */
+    int base, last;          /* base level and last level used by mipmapping */
+    GLenum compare_func;     /* depth comparison, when compare mode is on */
+    GLenum depth_mode;       /* GL_LUMINANCE, GL_INTENSITY, GL_ALPHA for depth textures */
+    float border[4];         /* border colour, clamped to [0,1] */
+    sgl_tex_wrap_near_fn near_s, near_t;
+    sgl_tex_wrap_lin_fn lin_s, lin_t;
+    sgl_tex_texel_fn texel;
+    sgl_tex_filter_fn mag, min;
+    sgl_tex_block_fn block;
+} sgl_tex_sampler;
+
+/* Arguments of a unit's environment function: the colour coming in from the previous unit (the
+ * primary colour for unit 0), updated in place, and what the unit may read. */
+typedef struct sgl_tex_env_args {
+    float (*prev)[64];                  /* b->color: previous, becomes this unit's result */
+    const float (*tex)[4][64];          /* sampled colour of every unit (combine crossbar) */
+    const float (*primary)[64];         /* fragment primary colour (GL_PRIMARY_COLOR) */
+    int unit;
+    int p0, p1;                         /* fragment range of the block (rows row0..row1) */
+} sgl_tex_env_args;
+typedef void (*sgl_tex_env_fn)(const sgl_tex_unit *tu, const sgl_tex_env_args *a);
+
+/* What the derived state was built from, compared per block (all padding zeroed). */
+typedef struct sgl_tex_frag_key {
+    unsigned active_mask;
+    struct {
+        const sgl_texture_object *obj;
+        GLenum min_filter, mag_filter, wrap_s, wrap_t, compare_mode, compare_func, depth_mode;
+        GLenum base_format;
+        float border_color[4];
+        float min_lod, max_lod;
+        int base_level, last_level;
+        GLenum env_mode;
+        float lod_bias;
+        sgl_tex_combine combine;
+    } unit[SGL_MAX_TEXTURE_UNITS];
+} sgl_tex_frag_key;
+
+typedef struct sgl_tex_frag {
+    bool valid;
+    sgl_tex_frag_key key;
+    sgl_tex_sampler sampler[SGL_MAX_TEXTURE_UNITS];
+    sgl_tex_env_fn env[SGL_MAX_TEXTURE_UNITS];
+    bool need_primary;       /* some combine reads GL_PRIMARY_COLOR */
+    unsigned read_mask;      /* units whose sampled colour is read (active or crossbar) */
+} sgl_tex_frag;
+
 struct sgl_tex_names;        /* name -> object table, texture.c */
 
 /* All texturing state of a context (ctx->tex). Enables of GL_TEXTURE_1D/2D and
@@ -99,6 +180,160 @@ typedef struct sgl_texture_state {
      * over 1D. */
     const sgl_texture_object *active[SGL_MAX_TEXTURE_UNITS];
     unsigned active_mask;    /* bit u: unit u samples */
+    /* GL_PROXY_TEXTURE_1D/2D: level fields only (no texels), for glGetTexLevelParameter. */
+    sgl_tex_image proxy[SGL_TEX_TARGETS][SGL_MAX_TEXTURE_LEVELS];
+    sgl_tex_frag frag;       /* texsample: sampling/environment functions (texture_sample.c) */
 } sgl_texture_state;
+
+/* ---- texture.c: objects, images, completeness ------------------------------------------------
+ * The API layer (api_texture.c) has validated every argument; these only assert. Functions that
+ * allocate return false on failure with nothing changed (the caller reports GL_OUT_OF_MEMORY). */
+typedef struct sgl_context sgl_context;
+
+/* Name table and the default objects (called from sgl_state_alloc / sgl_state_free), and the
+ * initial unit state (bindings to the defaults, environment, texgen; from sgl_state_init). */
+bool sgl_tex_alloc(sgl_context *ctx);
+void sgl_tex_free(sgl_context *ctx);
+void sgl_tex_state_init(sgl_context *ctx);
+
+/* SGL_TEX_1D / SGL_TEX_2D for GL_TEXTURE_1D / GL_TEXTURE_2D, -1 for anything else. */
+int sgl_tex_target_index(GLenum target);
+
+/* glGenTextures: n unused names, none reserved on failure. glIsTexture: a name bound at least
+ * once and not deleted. glDeleteTextures: bound ones are first unbound on every unit. */
+bool sgl_tex_gen(sgl_context *ctx, GLsizei n, GLuint *names);
+bool sgl_tex_is(const sgl_context *ctx, GLuint name);
+void sgl_tex_delete(sgl_context *ctx, GLsizei n, const GLuint *names);
+/* The object of a name (NULL when none; 0 is no object); the default object for name 0. */
+sgl_texture_object *sgl_tex_lookup(const sgl_context *ctx, GLuint name);
+sgl_texture_object *sgl_tex_lookup_target(const sgl_context *ctx, GLuint name, int target);
+/* glBindTexture on the active unit: GL_NO_ERROR, GL_INVALID_OPERATION (the name's object has the
+ * other target) or GL_OUT_OF_MEMORY. */
+GLenum sgl_tex_bind(sgl_context *ctx, int target, GLuint name);
+
+/* An internal format (1..4, a base or a sized name): its base format and the bits per
+ * component kept (r, g, b, a, luminance, intensity, depth), false for other enums. Sized
+ * formats of fewer than 8 bits per component are quantized to those bits, as llvmpipe does. */
+typedef struct sgl_tex_format {
+    GLenum base;
+    uint8_t bits[7]; /* red, green, blue, alpha, luminance, intensity, depth */
+} sgl_tex_format;
+bool sgl_tex_format_lookup(GLenum internal_format, sgl_tex_format *out);
+
+/* Define image img: width x height (plus border) from src, which holds (w + 2b) x (h + 2b)
+ * float RGBA texels (4 floats each, rows bottom first, clamped here to [0,1]) or, for a depth
+ * format, one float each; src NULL leaves the contents zero. false on OOM (img unchanged). */
+bool sgl_tex_image_define(sgl_tex_image *img, GLenum internal_format, int width, int height,
+                          int border, const float *src);
+/* Replace texels (x..x+w-1, y..y+h-1) of a defined image, in image coordinates (-border is the
+ * first border texel), from w x h source texels in the layout of sgl_tex_image_define. */
+void sgl_tex_image_sub(sgl_tex_image *img, int x, int y, int w, int h, const float *src);
+/* Undefine (free) a level. */
+void sgl_tex_image_free(sgl_tex_image *img);
+/* The texels of a defined colour image as float RGBA, components of the base format only as
+ * glGetTexImage returns them (spec 6.1.4: L -> R, I -> R, missing colour 0, missing alpha 1),
+ * (w + 2b) x (h + 2b) x 4 floats; a depth image gives one float per texel. */
+void sgl_tex_image_read(const sgl_tex_image *img, float *out);
+
+/* GL_GENERATE_MIPMAP: rebuild levels base+1 .. q from the base level by 2x2 (1D: 2) box
+ * filtering, halving each dimension independently (floor, at least 1). Border texels are not
+ * filtered: generated levels keep the base level's border value with zero border texels.
+ * false on OOM (the levels built until then are kept). */
+bool sgl_tex_generate_mipmap(sgl_texture_object *obj);
+
+/* Completeness (spec 3.8.10) and last_level of one object. */
+void sgl_tex_object_validate(sgl_texture_object *obj);
+/* ctx->tex.active[] / active_mask from the unit enables, bindings and completeness; called by
+ * sgl_validate() for SGL_DIRTY_TEXTURE or SGL_DIRTY_RASTER, before the rasterizer's validate. */
+void sgl_tex_validate(sgl_context *ctx);
+
+/* glGet of texture state held here (GL_TEXTURE_BINDING_*, limits): count of values written to
+ * v, 0 when pname is not texture state; *is_float tells glGetIntegerv to round. */
+int sgl_tex_get(const sgl_context *ctx, GLenum pname, double *v, bool *is_float);
+
+/* glPushAttrib(GL_TEXTURE_BIT) snapshot, apart from the enables (attrib.h) and the active unit:
+ * every unit's bindings (by name), environment and texgen, and the parameters of the objects
+ * bound then. Restoring binds the names again as glBindTexture does (a name deleted since is
+ * created anew, as in Mesa); false when that ran out of memory (the unit then has the
+ * default object; everything else is restored). */
+typedef struct sgl_tex_params {
+    GLenum min_filter, mag_filter, wrap_s, wrap_t, wrap_r;
+    float border_color[4];
+    float min_lod, max_lod;
+    int base_level, max_level;
+    float priority;
+    bool generate_mipmap;
+    GLenum compare_mode, compare_func, depth_mode;
+} sgl_tex_params;
+typedef struct sgl_tex_attrib {
+    struct {
+        GLuint name[SGL_TEX_TARGETS];
+        sgl_tex_params params[SGL_TEX_TARGETS];
+        GLenum env_mode;
+        float env_color[4];
+        float lod_bias;
+        sgl_tex_combine combine;
+        sgl_texgen gen[4];
+    } unit[SGL_MAX_TEXTURE_UNITS];
+} sgl_tex_attrib;
+void sgl_tex_attrib_save(const sgl_context *ctx, sgl_tex_attrib *out);
+bool sgl_tex_attrib_restore(sgl_context *ctx, const sgl_tex_attrib *in);
+
+/* ---- api_texture.c: what display lists need -------------------------------------------------
+ * Values the vector forms of glTexParameter, glTexEnv and glTexGen read for pname (0 for an
+ * unknown pname). */
+int sgl_tex_param_count(GLenum pname);
+int sgl_tex_env_count(GLenum pname);
+int sgl_tex_gen_count(GLenum pname);
+/* glTexImage / glTexSubImage in a list (spec 5.4: the image is unpacked at compile time):
+ * sgl_tex_list_image returns the format/type error to record (GL_NO_ERROR when valid), the
+ * float words the unpacked image takes (0: nothing to store, pixels NULL or a size the call
+ * refuses) and the format it is stored in (GL_RGBA or GL_DEPTH_COMPONENT, as GL_FLOAT);
+ * sgl_tex_list_unpack fills them; sgl_tex_list_replay runs the call (kind 0 glTexImage1D,
+ * 1 glTexImage2D, 2 glTexSubImage1D, 3 glTexSubImage2D; a internal format or x offset, b y
+ * offset) on the stored floats with the default unpack store, pixel transfer applying then. */
+GLenum sgl_tex_list_image(sgl_context *ctx, int dims, bool sub, GLenum target, GLsizei w,
+                          GLsizei h, GLenum format, GLenum type, const GLvoid *pixels,
+                          size_t *words, GLenum *stored_format);
+void sgl_tex_list_unpack(sgl_context *ctx, GLsizei w, GLsizei h, GLenum format, GLenum type,
+                         const GLvoid *pixels, float *out);
+void sgl_tex_list_replay(sgl_context *ctx, int kind, GLenum target, GLint level, GLint a,
+                         GLint b, GLsizei w, GLsizei h, GLint border, GLenum format,
+                         const float *pixels);
+
+
+/* ---- texture_sample.c / texture_env.c (texsample): sampling and environments ----------------
+ * GL_MAX_TEXTURE_LOD_BIAS: the unit bias is clamped to +-this when used (spec 3.8.8). */
+#define SGL_MAX_TEXTURE_LOD_BIAS 16.0f
+
+/* For every unit of ctx->tex.active_mask, sample its texture for the live quads of b and apply
+ * the unit's environment, in unit order, to b->color (on entry the clamped primary colour).
+ * Texture coordinates from b->attr[SGL_ATTR_TEX(u) + 0..3]; b->row0 even, b->row1 odd. */
+void sgl_texture_block(sgl_context *ctx, struct sgl_frag_block *b);
+/* Rebuild ctx->tex.frag from the current texture state (sgl_texture_block does it itself when
+ * its key no longer matches; callers may do it eagerly at validate). */
+void sgl_texture_fragment_validate(sgl_context *ctx);
+/* Fill a sampler for object obj of unit unit (texture_sample.c; used by the validate above and
+ * by the unit tests). */
+void sgl_tex_sampler_init(sgl_tex_sampler *sp, const sgl_texture_object *obj, int unit,
+                          float lod_bias);
+
+/* LOD of a 2x2 quad (spec 3.8.8 with llvmpipe's approximations, see texture_sample.c):
+ * s[k], t[k] are s/q, t/q of pixels (x, y), (x+1, y), (x, y+1), (x+1, y+1); w, h the base
+ * level's size (h = 0 for 1D). Before bias and clamping. */
+float sgl_tex_quad_lambda(const float s[4], const float t[4], int w, int h);
+/* The log2 approximation used for lambda: exact at powers of two, linear in between. */
+float sgl_tex_fast_log2(float x);
+/* Wrap functions by mode (GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER,
+ * GL_MIRRORED_REPEAT); NULL for another enum. */
+sgl_tex_wrap_near_fn sgl_tex_wrap_near(GLenum mode);
+sgl_tex_wrap_lin_fn sgl_tex_wrap_lin(GLenum mode);
+/* One fragment through sampler sp at LOD lambda (biased, clamped): the mag/min choice and the
+ * filter the sampler's block function makes, for tests. */
+void sgl_tex_sample_one(const sgl_tex_sampler *sp, float lambda, float s, float t, float r,
+                        float out[4]);
+
+/* texture_env.c: the environment function of a unit for its mode and base format. */
+sgl_tex_env_fn sgl_tex_env_select(const sgl_tex_unit *tu, GLenum base_format);
 
 #endif

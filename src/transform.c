@@ -1,5 +1,8 @@
-/* transform.c - the vertex stage: object -> eye -> clip coordinates, normals, texture matrices,
- * clip codes, window coordinates of unclipped vertices, then per-vertex lighting. */
+/* transform.c - the vertex stage: object -> eye -> clip coordinates, normals, texture coordinate
+ * generation and texture matrices, fog coordinate, clip codes, window coordinates of unclipped
+ * vertices, then per-vertex lighting (or, for GL_PHONG_WIN, the unlit inputs of per-fragment
+ * lighting) and the secondary colour. */
+#include "attrib.h"
 #include "context.h"
 #include "light.h"
 #include "vertex.h"
@@ -49,6 +52,120 @@ void sgl_vtx_window(const sgl_context *ctx, sgl_vertex *v)
     v->win[3] = iw;
 }
 
+/* ---- Texture coordinate generation (spec 2.11.4) ----------------------------------------------
+ * Applied to the current (or array) texture coordinates before the texture matrix. The modes:
+ *   GL_OBJECT_LINEAR  g = p . (xo, yo, zo, wo)   with the object plane p;
+ *   GL_EYE_LINEAR     g = p' . (xe, ye, ze, we)  with p' = p M^-1, formed at glTexGen time;
+ *   GL_SPHERE_MAP     u = unit vector from the eye to the vertex, n' the eye-space normal,
+ *                     r = u - 2 n' (n' . u), m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2),
+ *                     s = rx / m + 1/2, t = ry / m + 1/2;
+ *   GL_REFLECTION_MAP (s, t, r) = r;
+ *   GL_NORMAL_MAP     (s, t, r) = n'.
+ * n' is the normal as lighting sees it (after GL_NORMALIZE / GL_RESCALE_NORMAL), which is what
+ * Mesa uses too (image scene texgen_sphere_map: a scaled sphere under GL_NORMALIZE matches).
+ * u takes the vertex as the point (xe, ye, ze) / we (we = 0: (xe, ye, ze)), light.c's rule; the
+ * direction is that of (xe, ye, ze) for every we > 0.
+ * Choices where the specification divides by zero: the vertex at the eye gives u = 0 (so r = 0);
+ * m = 0 (r = (0, 0, -1)) gives s = t = 1/2. A mode that does not apply to a coordinate (sphere
+ * map for R or Q; the API rejects it) leaves the coordinate as it is.
+ * Precision: float, like the rest of the vertex stage; the coordinates are of order 1 and a texel
+ * of the largest texture is 2.4e-4, far above float rounding (tests/unit/test_texgen.c checks
+ * 1e-5 against double). */
+
+/* u and r of the sphere and reflection maps. */
+static void reflect_vector(const float eye[4], const float n[3], float r[3])
+{
+    float inv_w = eye[3] != 0.0f ? 1.0f / eye[3] : 1.0f;
+    float u[3] = {eye[0] * inv_w, eye[1] * inv_w, eye[2] * inv_w};
+    float len2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+    if (len2 > 0.0f) {
+        float inv = 1.0f / sqrtf(len2);
+        u[0] *= inv;
+        u[1] *= inv;
+        u[2] *= inv;
+    }
+    float d = 2.0f * (n[0] * u[0] + n[1] * u[1] + n[2] * u[2]);
+    for (int k = 0; k < 3; k++)
+        r[k] = u[k] - d * n[k];
+}
+
+/* Replace the coordinates of tc selected by bits (bit c: coordinate c = S, T, R, Q) with the
+ * generated ones of unit tu. */
+static void texgen(const sgl_tex_unit *tu, unsigned bits, const float obj[4], const float eye[4],
+                   const float n[3], float tc[4])
+{
+    float r[3];
+    bool have_r = false;
+    for (int c = 0; c < 4; c++) {
+        if (!(bits & (1u << c)))
+            continue;
+        const sgl_texgen *g = &tu->gen[c];
+        switch (g->mode) {
+        case GL_OBJECT_LINEAR: {
+            const float *p = g->object_plane;
+            tc[c] = p[0] * obj[0] + p[1] * obj[1] + p[2] * obj[2] + p[3] * obj[3];
+            break;
+        }
+        case GL_EYE_LINEAR: {
+            const float *p = g->eye_plane;
+            tc[c] = p[0] * eye[0] + p[1] * eye[1] + p[2] * eye[2] + p[3] * eye[3];
+            break;
+        }
+        case GL_SPHERE_MAP:
+            if (c < 2) {
+                if (!have_r) {
+                    reflect_vector(eye, n, r);
+                    have_r = true;
+                }
+                float m2 = r[0] * r[0] + r[1] * r[1] + (r[2] + 1.0f) * (r[2] + 1.0f);
+                /* 1/m = 0.5 / sqrt(m2); m = 0 gives 0, so s = t = 1/2 (see above). */
+                float inv_m = m2 > 0.0f ? 0.5f / sqrtf(m2) : 0.0f;
+                tc[c] = r[c] * inv_m + 0.5f;
+            }
+            break;
+        case GL_REFLECTION_MAP:
+            if (c < 3) {
+                if (!have_r) {
+                    reflect_vector(eye, n, r);
+                    have_r = true;
+                }
+                tc[c] = r[c];
+            }
+            break;
+        case GL_NORMAL_MAP:
+            if (c < 3)
+                tc[c] = n[c];
+            break;
+        default:
+            break;
+        }
+    }
+}
+
+void sgl_texgen_point(const sgl_context *ctx, int unit, const float obj[4], const float eye[4],
+                      const float normal[3], float tex[4])
+{
+    unsigned bits = 0;
+    for (unsigned c = 0; c < 4; c++)
+        if (sgl_enable_extra_unit_get(ctx, GL_TEXTURE_GEN_S + c, (unsigned)unit))
+            bits |= 1u << c;
+    if (bits)
+        texgen(&ctx->tex.unit[unit], bits, obj, eye, normal, tex);
+}
+
+void sgl_vtx_validate(sgl_context *ctx)
+{
+    for (unsigned u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
+        uint8_t bits = 0;
+        for (unsigned c = 0; c < 4; c++)
+            if (sgl_enable_extra_unit_get(ctx, GL_TEXTURE_GEN_S + c, u))
+                bits = (uint8_t)(bits | (1u << c));
+        ctx->derived.texgen[u] = bits;
+    }
+    ctx->derived.color_sum = sgl_enable_extra_get(ctx, GL_COLOR_SUM);
+    ctx->derived.phong = ctx->lighting && ctx->shade_model == GL_PHONG_WIN;
+}
+
 static void process_chunk(sgl_context *ctx, const sgl_vertex_input *in, int base, int n,
                           sgl_vertex *out)
 {
@@ -59,6 +176,7 @@ static void process_chunk(sgl_context *ctx, const sgl_vertex_input *in, int base
      * over GL_RESCALE_NORMAL, which is then redundant; 1 means neither). */
     const bool normalize = ctx->normalize;
     const float rescale = !normalize && ctx->rescale_normal ? ctx->derived.rescale : 1.0f;
+    const bool fog_coord = ctx->fog.coord_src == GL_FOG_COORDINATE;
     float colors[CHUNK][4];
 
     for (int i = 0; i < n; i++) {
@@ -95,6 +213,12 @@ static void process_chunk(sgl_context *ctx, const sgl_vertex_input *in, int base
 
         for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
             const float *t = in->tex[u] ? in->tex[u][base + i] : ctx->current.texcoord[u];
+            float gen[4];
+            if (ctx->derived.texgen[u]) {
+                memcpy(gen, t, sizeof gen);
+                texgen(&ctx->tex.unit[u], ctx->derived.texgen[u], o, v->eye, v->normal, gen);
+                t = gen;
+            }
             if (ctx->derived.texture_identity[u]) {
                 memcpy(v->tex[u], t, sizeof v->tex[u]);
             } else {
@@ -104,9 +228,14 @@ static void process_chunk(sgl_context *ctx, const sgl_vertex_input *in, int base
                                    tm[12 + r] * t[3];
             }
         }
-        /* Fog coordinate: the eye-space distance approximation |z_eye| (what Mesa uses for
-         * GL_FRAGMENT_DEPTH); GL_FOG_COORDINATE_SOURCE comes with fog. */
-        v->fog = in->fog ? in->fog[base + i] : fabsf(v->eye[2]);
+        /* Fog coordinate (spec 3.10): the glFogCoord / array value with GL_FOG_COORDINATE,
+         * otherwise the eye-space distance approximated by |z_eye| (what Mesa uses for
+         * GL_FRAGMENT_DEPTH). A negative fog coordinate is used as given, as the specification
+         * says; Mesa 22.3 takes its absolute value per vertex (measured, llvmpipe). */
+        if (fog_coord)
+            v->fog = in->fog ? in->fog[base + i] : ctx->current.fog_coord;
+        else
+            v->fog = fabsf(v->eye[2]);
         v->edge = in->edge ? in->edge[base + i] : (uint8_t)ctx->current.edge_flag;
 
         v->clipmask = clip_code(ctx, v);
@@ -114,15 +243,31 @@ static void process_chunk(sgl_context *ctx, const sgl_vertex_input *in, int base
             sgl_vtx_window(ctx, v);
     }
 
-    if (ctx->lighting) {
-        sgl_light_vertices(ctx, out, n, (const float(*)[4])colors);
-    } else {
+    if (ctx->derived.phong) {
+        /* Per-fragment lighting (phong.c) lights from the interpolated eye position, normal and
+         * colour-material source: hand on the colour as given, unclamped like the colour that
+         * per-vertex lighting reads, for both faces; no secondary colour before lighting. */
         for (int i = 0; i < n; i++) {
             sgl_vertex *v = &out[i];
-            for (int k = 0; k < 4; k++) {
+            memcpy(v->color[0], colors[i], sizeof v->color[0]);
+            memcpy(v->color[1], colors[i], sizeof v->color[1]);
+            memset(v->spec, 0, sizeof v->spec);
+        }
+    } else if (ctx->lighting) {
+        sgl_light_vertices(ctx, out, n, (const float(*)[4])colors);
+    } else {
+        /* Unlit: the secondary colour is the current (or array) one when GL_COLOR_SUM adds it
+         * (spec 3.9); otherwise zero, so the rasterizer does not interpolate it at all. Alpha 0:
+         * the colour sum adds R, G, B only. */
+        const bool sum = ctx->derived.color_sum;
+        for (int i = 0; i < n; i++) {
+            sgl_vertex *v = &out[i];
+            for (int k = 0; k < 4; k++)
                 v->color[0][k] = v->color[1][k] = clamp01(colors[i][k]);
-                v->spec[0][k] = v->spec[1][k] = 0.0f; /* GL_COLOR_SUM comes with fog/texturing */
-            }
+            const float *sc = in->secondary ? in->secondary[base + i] : ctx->current.secondary;
+            for (int k = 0; k < 3; k++)
+                v->spec[0][k] = v->spec[1][k] = sum ? clamp01(sc[k]) : 0.0f;
+            v->spec[0][3] = v->spec[1][3] = 0.0f;
         }
     }
 }

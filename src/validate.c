@@ -53,6 +53,10 @@ void sgl_validate(sgl_context *ctx)
     }
     if (d & SGL_DIRTY_LIGHT)
         sgl_light_validate(ctx);
+    if (d & (SGL_DIRTY_TEXTURE | SGL_DIRTY_RASTER | SGL_DIRTY_LIGHT))
+        sgl_vtx_validate(ctx); /* texgen enables, colour sum, GL_PHONG_WIN (transform.c) */
+    if (d & (SGL_DIRTY_TEXTURE | SGL_DIRTY_RASTER))
+        sgl_tex_validate(ctx); /* which units sample what (texture.c), before the rasterizer */
     if (d & SGL_DIRTY_RASTER) {
         sgl_prim_validate(ctx);
         sgl_raster_validate(ctx);

@@ -58,6 +58,8 @@ void sgl_vtx_flush_pending(sgl_context *ctx)
     in.obj = (const float(*)[4])ctx->batch.obj + first;
     in.normal = (const float(*)[3])ctx->batch.normal + first;
     in.color = (const float(*)[4])ctx->batch.color + first;
+    in.secondary = (const float(*)[4])ctx->batch.secondary + first;
+    in.fog = ctx->batch.fog + first;
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
         in.tex[u] = (const float(*)[4])ctx->batch.tex[u] + first;
     in.edge = ctx->batch.edge + first;
@@ -73,6 +75,8 @@ static void keep(sgl_context *ctx, int dst, int from)
     memcpy(ctx->batch.obj[dst], ctx->batch.obj[from], sizeof ctx->batch.obj[0]);
     memcpy(ctx->batch.normal[dst], ctx->batch.normal[from], sizeof ctx->batch.normal[0]);
     memcpy(ctx->batch.color[dst], ctx->batch.color[from], sizeof ctx->batch.color[0]);
+    memcpy(ctx->batch.secondary[dst], ctx->batch.secondary[from], sizeof ctx->batch.secondary[0]);
+    ctx->batch.fog[dst] = ctx->batch.fog[from];
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
         memcpy(ctx->batch.tex[u][dst], ctx->batch.tex[u][from], sizeof ctx->batch.tex[u][0]);
     ctx->batch.edge[dst] = ctx->batch.edge[from];
@@ -125,6 +129,8 @@ void sgl_vtx_vertex(sgl_context *ctx, float x, float y, float z, float w)
     ctx->batch.obj[i][3] = w;
     memcpy(ctx->batch.normal[i], ctx->current.normal, sizeof ctx->batch.normal[i]);
     memcpy(ctx->batch.color[i], ctx->current.color, sizeof ctx->batch.color[i]);
+    memcpy(ctx->batch.secondary[i], ctx->current.secondary, sizeof ctx->batch.secondary[i]);
+    ctx->batch.fog[i] = ctx->current.fog_coord;
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
         memcpy(ctx->batch.tex[u][i], ctx->current.texcoord[u], sizeof ctx->batch.tex[u][i]);
     ctx->batch.edge[i] = (uint8_t)ctx->current.edge_flag;

@@ -36,6 +36,17 @@ void sgl_prim_draw_part(sgl_context *ctx, GLenum mode, const sgl_vertex *verts,
 
 /* transform.c: window coordinates of a vertex inside the view volume (clip.w > 0). */
 void sgl_vtx_window(const sgl_context *ctx, sgl_vertex *v);
+/* transform.c: derive the vertex stage's state from the enables and shading state (which
+ * texture coordinates are generated, colour sum, per-fragment lighting); called by sgl_validate()
+ * when SGL_DIRTY_TEXTURE, SGL_DIRTY_RASTER or SGL_DIRTY_LIGHT is set. */
+void sgl_vtx_validate(sgl_context *ctx);
+/* transform.c: texture coordinate generation (spec 2.11.4) of one point for texture unit `unit`
+ * (for glRasterPos): obj the object coordinates, eye the eye coordinates, normal the eye-space
+ * normal (after GL_NORMALIZE / GL_RESCALE_NORMAL). tex holds the current texture coordinates on
+ * entry; the coordinates whose GL_TEXTURE_GEN_* is enabled on the unit are replaced by the
+ * generated ones. The texture matrix is not applied. Reads the enables itself (no validate). */
+void sgl_texgen_point(const sgl_context *ctx, int unit, const float obj[4], const float eye[4],
+                      const float normal[3], float tex[4]);
 
 /* vertex.c: the immediate-mode batch (glBegin/glVertex/glEnd). */
 void sgl_vtx_begin(sgl_context *ctx, GLenum mode);          /* mode already validated */

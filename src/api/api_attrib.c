@@ -7,6 +7,8 @@
 #include "../alloc.h"
 #include "attrib.h"
 #include "dlist.h"
+#include "fragops.h"
+#include "pixel.h"
 
 #include <stdalign.h>
 #include <stdlib.h>
@@ -20,7 +22,7 @@ typedef struct group {
 } group;
 
 /* Enough slots for the server table, the larger of the two. */
-#define MAX_GROUPS 20
+#define MAX_GROUPS 32
 
 struct sgl_attrib_node {
     GLbitfield mask;
@@ -244,6 +246,7 @@ typedef struct color_attr {
     bool mask[4];
     bool dither;
     sgl_enable_extra extra; /* alpha test, blend, logic op */
+    sgl_fragops_color_attr fragops; /* alpha test, blend, logic op state (api_fragment.c) */
 } color_attr;
 
 static void save_color(const sgl_context *ctx, void *out)
@@ -253,6 +256,7 @@ static void save_color(const sgl_context *ctx, void *out)
     memcpy(s->mask, ctx->color_mask, sizeof s->mask);
     s->dither = ctx->dither;
     sgl_enable_extra_save(ctx, &s->extra);
+    sgl_fragops_save_color(ctx, &s->fragops);
 }
 
 static bool restore_color(sgl_context *ctx, const void *in)
@@ -262,6 +266,7 @@ static bool restore_color(sgl_context *ctx, const void *in)
     memcpy(ctx->color_mask, s->mask, sizeof s->mask);
     ctx->dither = s->dither;
     ctx->dirty |= SGL_DIRTY_RASTER;
+    sgl_fragops_restore_color(ctx, &s->fragops);
     return sgl_enable_extra_restore(ctx, &s->extra, color_caps, COUNT(color_caps));
 }
 
@@ -385,6 +390,7 @@ static bool restore_enable(sgl_context *ctx, const void *in)
 
 typedef struct hint_attr {
     GLenum perspective, point_smooth, line_smooth, polygon_smooth, fog;
+    GLenum phong; /* GL_PHONG_HINT_WIN */
 } hint_attr;
 
 static void save_hint(const sgl_context *ctx, void *out)
@@ -395,6 +401,7 @@ static void save_hint(const sgl_context *ctx, void *out)
     s->line_smooth = ctx->hint_line_smooth;
     s->polygon_smooth = ctx->hint_polygon_smooth;
     s->fog = ctx->hint_fog;
+    s->phong = ctx->hint_phong;
 }
 
 static bool restore_hint(sgl_context *ctx, const void *in)
@@ -405,6 +412,7 @@ static bool restore_hint(sgl_context *ctx, const void *in)
     ctx->hint_line_smooth = s->line_smooth;
     ctx->hint_polygon_smooth = s->polygon_smooth;
     ctx->hint_fog = s->fog;
+    ctx->hint_phong = s->phong;
     ctx->dirty |= SGL_DIRTY_RASTER;
     return true;
 }
@@ -413,6 +421,7 @@ typedef struct stencil_attr {
     GLint clear;
     GLuint writemask;
     sgl_enable_extra extra; /* GL_STENCIL_TEST */
+    sgl_fragops_stencil_attr fragops; /* function, reference, masks, ops (api_fragment.c) */
 } stencil_attr;
 
 static void save_stencil(const sgl_context *ctx, void *out)
@@ -421,6 +430,7 @@ static void save_stencil(const sgl_context *ctx, void *out)
     s->clear = ctx->clear_stencil;
     s->writemask = ctx->stencil_writemask;
     sgl_enable_extra_save(ctx, &s->extra);
+    sgl_fragops_save_stencil(ctx, &s->fragops);
 }
 
 static bool restore_stencil(sgl_context *ctx, const void *in)
@@ -429,6 +439,7 @@ static bool restore_stencil(sgl_context *ctx, const void *in)
     ctx->clear_stencil = s->clear;
     ctx->stencil_writemask = s->writemask;
     ctx->dirty |= SGL_DIRTY_RASTER;
+    sgl_fragops_restore_stencil(ctx, &s->fragops);
     return sgl_enable_extra_restore(ctx, &s->extra, stencil_caps, COUNT(stencil_caps));
 }
 
@@ -436,6 +447,7 @@ static bool restore_stencil(sgl_context *ctx, const void *in)
 typedef struct texture_attr {
     GLuint active_texture;
     sgl_enable_extra extra;
+    sgl_tex_attrib tex; /* bindings, environments, texgen, bound objects' parameters (texture.c) */
 } texture_attr;
 
 static void save_texture(const sgl_context *ctx, void *out)
@@ -443,6 +455,7 @@ static void save_texture(const sgl_context *ctx, void *out)
     texture_attr *s = out;
     s->active_texture = ctx->active_texture;
     sgl_enable_extra_save(ctx, &s->extra);
+    sgl_tex_attrib_save(ctx, &s->tex);
 }
 
 static bool restore_texture(sgl_context *ctx, const void *in)
@@ -450,7 +463,8 @@ static bool restore_texture(sgl_context *ctx, const void *in)
     const texture_attr *s = in;
     ctx->active_texture = s->active_texture;
     ctx->dirty |= SGL_DIRTY_TEXTURE;
-    return sgl_enable_extra_restore(ctx, &s->extra, texture_caps, COUNT(texture_caps));
+    bool ok = sgl_tex_attrib_restore(ctx, &s->tex);
+    return sgl_enable_extra_restore(ctx, &s->extra, texture_caps, COUNT(texture_caps)) && ok;
 }
 
 /* Groups whose only state so far is later-stage enables. */
@@ -497,6 +511,16 @@ static const group server_groups[] = {
     { GL_FOG_BIT, sizeof(sgl_enable_extra), save_extra, restore_fog },
     { GL_EVAL_BIT, sizeof(sgl_enable_extra), save_extra, restore_eval },
     { GL_MULTISAMPLE_BIT, sizeof(sgl_enable_extra), save_extra, restore_multisample },
+    /* api_fragment.c: fog parameters and the polygon stipple pattern */
+    { GL_FOG_BIT, SGL_FRAGOPS_FOG_ATTR_SIZE, sgl_fragops_save_fog, sgl_fragops_restore_fog },
+    { GL_POLYGON_STIPPLE_BIT, SGL_FRAGOPS_STIPPLE_ATTR_SIZE, sgl_fragops_save_stipple,
+      sgl_fragops_restore_stipple },
+    /* api_pixels.c: raster position, pixel transfer and zoom, accumulation clear value */
+    { GL_CURRENT_BIT, sizeof(struct sgl_raster_pos), sgl_pixels_save_raster,
+      sgl_pixels_restore_raster },
+    { GL_PIXEL_MODE_BIT, sizeof(struct sgl_pixel_transfer), sgl_pixels_save_mode,
+      sgl_pixels_restore_mode },
+    { GL_ACCUM_BUFFER_BIT, sizeof(float[4]), sgl_pixels_save_accum, sgl_pixels_restore_accum },
 };
 _Static_assert(sizeof server_groups / sizeof server_groups[0] <= MAX_GROUPS, "slots");
 

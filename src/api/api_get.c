@@ -1,6 +1,9 @@
 /* api_get.c - glGet{Boolean,Integer,Float,Double}v, glGetString, glGetClipPlane, glGetPointerv and
  * glGetError: one switch produces every value as double, four thin getters convert it. */
 #include "attrib.h"
+#include "fragops.h"
+#include "pixel.h"
+#include "select.h"
 
 #include <GL/osmesa.h>
 #include <math.h>
@@ -16,13 +19,13 @@ typedef enum conv {
                    to the largest positive integer (spec 6.1.2 and table 4.7) */
 } conv;
 
+_Static_assert((int)CONV_BOOL == SGL_GET_BOOL && (int)CONV_INT == SGL_GET_INT &&
+                   (int)CONV_FLOAT == SGL_GET_FLOAT && (int)CONV_NORM == SGL_GET_NORM,
+               "fragops.h value classes match");
+
 /* The largest GL 1.x query result is a 4x4 matrix. */
 #define MAX_VALUES 16
 
-/* Values of state whose feature (and setter) comes with a later issue; until then the state
- * cannot leave its initial value, which is what these report (spec chapter 6 tables). */
-static const double origin_w1[4] = { 0, 0, 0, 1 }; /* position, texture coords */
-static const double raster_color_initial[4] = { 1, 1, 1, 1 };
 
 /* Default for as long as no display-list module is linked (attrib.h): the initial values. */
 __attribute__((weak)) void sgl_dlist_get_state(const sgl_context *ctx, GLuint *index,
@@ -35,13 +38,6 @@ __attribute__((weak)) void sgl_dlist_get_state(const sgl_context *ctx, GLuint *i
 }
 
 static int put_f(double *v, const float *src, int n)
-{
-    for (int i = 0; i < n; i++)
-        v[i] = src[i];
-    return n;
-}
-
-static int put_d(double *v, const double *src, int n)
 {
     for (int i = 0; i < n; i++)
         v[i] = src[i];
@@ -112,6 +108,33 @@ static int query(const sgl_context *ctx, GLenum pname, double *v, conv *cls)
     int n = put_pixel_store(v, ctx, pname, cls);
     if (n)
         return n;
+    /* Raster position, pixel transfer and zoom, accumulation clear value (api_pixels.c). */
+    int pkind;
+    n = sgl_pixels_get(ctx, pname, v, &pkind);
+    if (n) {
+        *cls = (conv)pkind;
+        return n;
+    }
+    /* Texture bindings and limits (texture.c). */
+    bool tex_float;
+    n = sgl_tex_get(ctx, pname, v, &tex_float);
+    if (n) {
+        *cls = tex_float ? CONV_FLOAT : CONV_INT;
+        return n;
+    }
+    /* Render mode, name stack, selection and feedback buffers (select.c). */
+    n = sgl_select_get(ctx, pname, v);
+    if (n) {
+        *cls = CONV_INT;
+        return n;
+    }
+    /* Fog, alpha test, stencil, blend and logic-op state (api_fragment.c). */
+    int fkind;
+    n = sgl_fragops_get(ctx, pname, v, &fkind);
+    if (n) {
+        *cls = (conv)fkind;
+        return n;
+    }
 
     const sgl_vertex_arrays *a = &ctx->arrays;
     const sgl_array *tca = &a->texcoord[a->client_active_texture];
@@ -154,14 +177,7 @@ static int query(const sgl_context *ctx, GLenum pname, double *v, conv *cls)
     case GL_CURRENT_FOG_COORD: *cls = CONV_FLOAT; v[0] = ctx->current.fog_coord; return 1;
     case GL_CURRENT_INDEX: *cls = CONV_FLOAT; v[0] = ctx->current.index; return 1;
     case GL_EDGE_FLAG: *cls = CONV_BOOL; v[0] = ctx->current.edge_flag ? 1 : 0; return 1;
-    /* Raster position: glRasterPos comes later (see origin_w1). */
-    case GL_CURRENT_RASTER_POSITION: *cls = CONV_FLOAT; return put_d(v, origin_w1, 4);
-    case GL_CURRENT_RASTER_COLOR: *cls = CONV_NORM; return put_d(v, raster_color_initial, 4);
-    case GL_CURRENT_RASTER_TEXTURE_COORDS:
-        *cls = CONV_FLOAT; return put_d(v, origin_w1, 4);
-    case GL_CURRENT_RASTER_DISTANCE: *cls = CONV_FLOAT; v[0] = 0; return 1;
-    case GL_CURRENT_RASTER_INDEX: *cls = CONV_FLOAT; v[0] = 1; return 1;
-    case GL_CURRENT_RASTER_POSITION_VALID: *cls = CONV_BOOL; v[0] = 1; return 1;
+    /* Raster position: answered by sgl_pixels_get above. */
 
     /* Lighting (tables 6.9, 6.10); per-light and material values come from glGetLight/Material */
     case GL_SHADE_MODEL: v[0] = ctx->shade_model; return 1;
@@ -194,10 +210,7 @@ static int query(const sgl_context *ctx, GLenum pname, double *v, conv *cls)
     case GL_COLOR_CLEAR_VALUE: *cls = CONV_NORM; return put_f(v, ctx->clear_color, 4);
     case GL_DEPTH_CLEAR_VALUE: *cls = CONV_NORM; v[0] = ctx->clear_depth; return 1;
     case GL_STENCIL_CLEAR_VALUE: v[0] = ctx->clear_stencil; return 1;
-    /* Alpha test, logic op, buffer selection: their setters come later (initial values). */
-    case GL_ALPHA_TEST_FUNC: v[0] = GL_ALWAYS; return 1;
-    case GL_ALPHA_TEST_REF: *cls = CONV_NORM; v[0] = 0; return 1;
-    case GL_LOGIC_OP_MODE: v[0] = GL_COPY; return 1;
+    /* Buffer selection (alpha test and logic op: sgl_fragops_get above). */
     /* OSMesa buffers are single-buffered: the front buffer is the one drawn and read. */
     case GL_DRAW_BUFFER: v[0] = GL_FRONT; return 1;
     case GL_READ_BUFFER: v[0] = GL_FRONT; return 1;
@@ -209,6 +222,7 @@ static int query(const sgl_context *ctx, GLenum pname, double *v, conv *cls)
     case GL_LINE_SMOOTH_HINT: v[0] = ctx->hint_line_smooth; return 1;
     case GL_POLYGON_SMOOTH_HINT: v[0] = ctx->hint_polygon_smooth; return 1;
     case GL_FOG_HINT: v[0] = ctx->hint_fog; return 1;
+    case GL_PHONG_HINT_WIN: v[0] = ctx->hint_phong; return 1;
 
     /* Vertex arrays (tables 6.6, 6.7 client state); strides as the user gave them */
     case GL_CLIENT_ACTIVE_TEXTURE: v[0] = GL_TEXTURE0 + a->client_active_texture; return 1;
@@ -385,7 +399,8 @@ void GLAPIENTRY glGetDoublev(GLenum pname, GLdouble *params)
 /* Only what is implemented: glLoadTransposeMatrix (api_matrix.c), GL_RESCALE_NORMAL and
  * GL_SEPARATE_SPECULAR_COLOR. GL_ARB_multitexture waits for texturing. */
 static const char extensions[] =
-    "GL_ARB_transpose_matrix GL_EXT_rescale_normal GL_EXT_separate_specular_color";
+    "GL_ARB_transpose_matrix GL_EXT_rescale_normal GL_EXT_separate_specular_color"
+    " GL_WIN_phong_shading" /* glShadeModel(GL_PHONG_WIN), GL_PHONG_HINT_WIN (phong.c) */;
 
 const GLubyte *GLAPIENTRY glGetString(GLenum name)
 {
@@ -425,6 +440,13 @@ void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid **params)
     SGL_GET_CONTEXT(ctx);
     /* Mesa refuses it between glBegin and glEnd, as it does every query. */
     SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
+    /* The selection and feedback buffers (select.c). */
+    if (pname == GL_SELECTION_BUFFER_POINTER || pname == GL_FEEDBACK_BUFFER_POINTER) {
+        if (params)
+            *params = pname == GL_SELECTION_BUFFER_POINTER ? (GLvoid *)ctx->select.buffer
+                                                           : (GLvoid *)ctx->feedback.buffer;
+        return;
+    }
     const sgl_vertex_arrays *a = &ctx->arrays;
     const GLvoid *p;
     switch (pname) {

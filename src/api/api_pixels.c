@@ -1,8 +1,13 @@
-/* api_pixels.c - glClear, glReadPixels and glPixelStore: clearing and reading back the
- * framebuffer, and the pack/unpack pixel storage modes. */
+/* api_pixels.c - glClear, glReadPixels, glDrawPixels, glCopyPixels, glBitmap, glPixelStore,
+ * glPixelTransfer, glPixelZoom, glAccum and glClearAccum: argument checks and the state of pixel
+ * transfer; the work is done by pixel.c (images), pixels.c (rectangles), accum.c. */
 #include "../context.h"
 #include "../dlist.h"
+#include "../alloc.h"
 #include "../fragment.h"
+#include "../fragops.h"
+#include "../pixel.h"
+#include "../pixels.h"
 #include "../raster.h"
 
 #include <GL/osmesa.h>
@@ -59,294 +64,17 @@ void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param)
 
 /* ---- glReadPixels ------------------------------------------------------------------------------ */
 
-/* Packed pixel types (spec table 3.8): element size, component widths in format order, and
- * whether the first component sits in the low bits (_REV) rather than the high bits. */
-typedef struct packed_type {
-    GLenum type;
-    int bytes;
-    int bits[4];
-    int ncomp;
-    bool rev;
-    bool rgb; /* true: format must be GL_RGB; false: GL_RGBA or GL_BGRA */
-} packed_type;
-
-static const packed_type packed_types[] = {
-    {GL_UNSIGNED_BYTE_3_3_2, 1, {3, 3, 2, 0}, 3, false, true},
-    {GL_UNSIGNED_BYTE_2_3_3_REV, 1, {3, 3, 2, 0}, 3, true, true},
-    {GL_UNSIGNED_SHORT_5_6_5, 2, {5, 6, 5, 0}, 3, false, true},
-    {GL_UNSIGNED_SHORT_5_6_5_REV, 2, {5, 6, 5, 0}, 3, true, true},
-    {GL_UNSIGNED_SHORT_4_4_4_4, 2, {4, 4, 4, 4}, 4, false, false},
-    {GL_UNSIGNED_SHORT_4_4_4_4_REV, 2, {4, 4, 4, 4}, 4, true, false},
-    {GL_UNSIGNED_SHORT_5_5_5_1, 2, {5, 5, 5, 1}, 4, false, false},
-    {GL_UNSIGNED_SHORT_1_5_5_5_REV, 2, {5, 5, 5, 1}, 4, true, false},
-    {GL_UNSIGNED_INT_8_8_8_8, 4, {8, 8, 8, 8}, 4, false, false},
-    {GL_UNSIGNED_INT_8_8_8_8_REV, 4, {8, 8, 8, 8}, 4, true, false},
-    {GL_UNSIGNED_INT_10_10_10_2, 4, {10, 10, 10, 2}, 4, false, false},
-    {GL_UNSIGNED_INT_2_10_10_10_REV, 4, {10, 10, 10, 2}, 4, true, false},
-};
-
-static const packed_type *find_packed(GLenum type)
+/* Colour values with pixel transfer applied (spec 4.3.2: scale and bias, then clamp to [0,1]);
+ * the exact integer forms no longer hold, so the values become plain floats, as in Mesa. */
+static void transfer_values(const sgl_context *ctx, sgl_pixel_value *v, int n)
 {
-    for (size_t i = 0; i < sizeof packed_types / sizeof packed_types[0]; i++)
-        if (packed_types[i].type == type)
-            return &packed_types[i];
-    return NULL;
-}
-
-/* Bytes of one component of a non-packed type, 0 for GL_BITMAP, -1 when not a type at all. */
-static int type_size(GLenum type)
-{
-    switch (type) {
-    case GL_UNSIGNED_BYTE: case GL_BYTE: return 1;
-    case GL_UNSIGNED_SHORT: case GL_SHORT: return 2;
-    case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: return 4;
-    case GL_BITMAP: return 0;
-    default: return find_packed(type) ? 0 : -1;
-    }
-}
-
-/* Components per pixel of a format; 0 when not a format. Components are named by what they
- * hold: 'R', 'G', 'B', 'A', 'L' (R + G + B, clamped), 'D' depth, 'S' stencil, 'I' index. */
-static int format_components(GLenum format, char comp[4])
-{
-    const char *c;
-    switch (format) {
-    case GL_RED: c = "R"; break;
-    case GL_GREEN: c = "G"; break;
-    case GL_BLUE: c = "B"; break;
-    case GL_ALPHA: c = "A"; break;
-    case GL_RGB: c = "RGB"; break;
-    case GL_RGBA: c = "RGBA"; break;
-    case GL_BGR: c = "BGR"; break;
-    case GL_BGRA: c = "BGRA"; break;
-    case GL_LUMINANCE: c = "L"; break;
-    case GL_LUMINANCE_ALPHA: c = "LA"; break;
-    case GL_DEPTH_COMPONENT: c = "D"; break;
-    case GL_STENCIL_INDEX: c = "S"; break;
-    case GL_COLOR_INDEX: c = "I"; break;
-    default: return 0;
-    }
-    int n = (int)strlen(c);
-    memcpy(comp, c, (size_t)n);
-    return n;
-}
-
-/* One pixel of the colour buffer as exact fractions v / max per channel (8-bit formats:
- * max 255; RGB_565: 31, 63, 31); alpha is 1 when the buffer has none. */
-typedef struct src_color {
-    int v[4];
-    int max[4];
-} src_color;
-
-static src_color fetch_color(const sgl_context *ctx, int x, int y)
-{
-    const sgl_framebuffer *fb = &ctx->fb;
-    size_t stride = (size_t)(fb->row_length > 0 ? fb->row_length : fb->width) *
-                    (size_t)fb->bytes_per_pixel;
-    int mem_row = fb->y_up ? y : fb->height - 1 - y;
-    const uint8_t *p = (const uint8_t *)fb->color + (size_t)mem_row * stride +
-                       (size_t)x * (size_t)fb->bytes_per_pixel;
-    src_color s = {{0, 0, 0, 255}, {255, 255, 255, 255}};
-    switch (fb->format) {
-    case OSMESA_RGBA: s.v[0] = p[0]; s.v[1] = p[1]; s.v[2] = p[2]; s.v[3] = p[3]; break;
-    case OSMESA_BGRA: s.v[0] = p[2]; s.v[1] = p[1]; s.v[2] = p[0]; s.v[3] = p[3]; break;
-    case OSMESA_ARGB: s.v[0] = p[1]; s.v[1] = p[2]; s.v[2] = p[3]; s.v[3] = p[0]; break;
-    case OSMESA_RGB: s.v[0] = p[0]; s.v[1] = p[1]; s.v[2] = p[2]; break;
-    case OSMESA_BGR: s.v[0] = p[2]; s.v[1] = p[1]; s.v[2] = p[0]; break;
-    default: { /* OSMESA_RGB_565 */
-        uint16_t w;
-        memcpy(&w, p, 2);
-        s.v[0] = w >> 11;
-        s.v[1] = (w >> 5) & 63;
-        s.v[2] = w & 31;
-        s.max[0] = 31;
-        s.max[1] = 63;
-        s.max[2] = 31;
-        s.v[3] = 1;
-        s.max[3] = 1;
-        break;
-    }
-    }
-    return s;
-}
-
-/* A value to store, in the form each type's conversion needs. */
-typedef struct value {
-    double f;      /* normalized [0,1] (colour, depth) */
-    float ff;      /* what GL_FLOAT stores */
-    uint32_t u32;  /* exact GL_UNSIGNED_INT result, when exact_u32 */
-    bool exact_u32;
-    bool index;    /* stencil index: integer value idx, no normalization */
-    uint32_t idx;
-    bool depth;    /* depth component: Mesa's signed conversions differ (see store) */
-} value;
-
-static double round_half_up(double v)
-{
-    return floor(v + 0.5);
-}
-
-static void swap_store(uint8_t *dst, const void *src, int n, bool swap)
-{
-    uint8_t b[4];
-    memcpy(b, src, (size_t)n);
-    for (int i = 0; i < n; i++)
-        dst[i] = swap ? b[n - 1 - i] : b[i];
-}
-
-/* Convert v to type (non-packed) and store at dst. Conversions (measured against Mesa):
- *  unsigned types: round(f * (2^b - 1)); from an 8-bit colour this is exact replication
- *  (v * 257, v * 16843009); depth to GL_UNSIGNED_INT replicates the bits (0x800000 ->
- *  0x80000080).
- *  signed colour: round(f * (2^(b-1) - 1)) (0.2 -> 25 as GL_BYTE).
- *  signed depth: Mesa keeps the old (2^b - 1) f - 1) / 2 form: GL_BYTE and GL_SHORT store
- *  (trunc((2^b - 1) f) - 1) / 2, GL_INT trunc((2^31 - 1) f) (depth 0.3 -> 37, 9829, 644245055).
- *  GL_FLOAT: the fraction in float.
- *  Indices (stencil) are stored as integers, masked to the type's width. */
-static void store(uint8_t *dst, GLenum type, const value *v, bool swap)
-{
-    double f = v->f;
-    switch (type) {
-    case GL_UNSIGNED_BYTE: {
-        uint8_t b = v->index ? (uint8_t)v->idx : (uint8_t)round_half_up(f * 255.0);
-        *dst = b;
-        break;
-    }
-    case GL_BYTE: {
-        int b = v->index ? (int)(v->idx & 0xff)
-                : v->depth ? ((int)(255.0f * (float)f) - 1) / 2
-                           : (int)round_half_up(f * 127.0);
-        int8_t sb = (int8_t)(b > 127 ? b - 256 : b);
-        memcpy(dst, &sb, 1);
-        break;
-    }
-    case GL_UNSIGNED_SHORT: {
-        uint16_t s = v->index ? (uint16_t)v->idx : (uint16_t)round_half_up(f * 65535.0);
-        swap_store(dst, &s, 2, swap);
-        break;
-    }
-    case GL_SHORT: {
-        int s = v->index ? (int)(v->idx & 0xffff)
-                : v->depth ? ((int)(65535.0f * (float)f) - 1) / 2
-                           : (int)round_half_up(f * 32767.0);
-        int16_t ss = (int16_t)(s > 32767 ? s - 65536 : s);
-        swap_store(dst, &ss, 2, swap);
-        break;
-    }
-    case GL_UNSIGNED_INT: {
-        uint32_t u = v->index ? v->idx
-                     : v->exact_u32 ? v->u32
-                                    : (uint32_t)round_half_up(f * 4294967295.0);
-        swap_store(dst, &u, 4, swap);
-        break;
-    }
-    case GL_INT: {
-        int32_t i = v->index ? (int32_t)v->idx
-                    : v->depth ? (int32_t)(2147483647.0 * (double)(float)f)
-                               : (int32_t)round_half_up(f * 2147483647.0);
-        swap_store(dst, &i, 4, swap);
-        break;
-    }
-    default: { /* GL_FLOAT */
-        float x = v->index ? (float)v->idx : v->ff;
-        swap_store(dst, &x, 4, swap);
-        break;
-    }
-    }
-}
-
-/* The value of component c of window pixel (x, y). */
-static value fetch(const sgl_context *ctx, char c, int x, int y)
-{
-    value v;
-    memset(&v, 0, sizeof v);
-    const sgl_framebuffer *fb = &ctx->fb;
-    size_t at = (size_t)y * (size_t)fb->width + (size_t)x;
-    if (c == 'D') {
-        uint32_t z = sgl_fb_depth_get(fb, at);
-        v.depth = true;
-        v.f = (double)z / (double)fb->depth_max;
-        v.ff = (float)v.f;
-        v.exact_u32 = true;
-        /* Bit replication is round(z * (2^32 - 1) / depth_max) for these widths. */
-        v.u32 = fb->depth_bits == 32 ? z : fb->depth_bits == 24 ? (z << 8) | (z >> 16) : z * 65537u;
-        return v;
-    }
-    if (c == 'S') {
-        v.index = true;
-        v.idx = fb->stencil[at];
-        return v;
-    }
-    src_color s = fetch_color(ctx, x, y);
-    int ch = c == 'R' ? 0 : c == 'G' ? 1 : c == 'B' ? 2 : 3;
-    if (c == 'L') {
-        /* Spec 4.3.2: L = R + G + B, clamped (Mesa agrees: (0.2, 0.4, 0.6) reads as 1). */
-        double sum = 0.0;
-        float fsum = 0.0f;
-        for (int k = 0; k < 3; k++) {
-            sum += (double)s.v[k] / s.max[k];
-            fsum += (float)s.v[k] * (1.0f / (float)s.max[k]);
-        }
-        v.f = sum > 1.0 ? 1.0 : sum;
-        v.ff = fsum > 1.0f ? 1.0f : fsum;
-        return v;
-    }
-    v.f = (double)s.v[ch] / s.max[ch];
-    /* Mesa multiplies by the reciprocal in float: 51 reads as 0.200000018, not 0.2f. */
-    v.ff = (float)s.v[ch] * (1.0f / (float)s.max[ch]);
-    if (s.max[ch] == 255) {
-        v.exact_u32 = true;
-        v.u32 = (uint32_t)s.v[ch] * 16843009u; /* (2^32 - 1) / 255 */
-    }
-    return v;
-}
-
-/* Pack one packed-type pixel of window (x, y) in the given colour format. */
-static void store_packed(const sgl_context *ctx, uint8_t *dst, const packed_type *pt,
-                         const char comp[4], int x, int y, bool swap)
-{
-    uint32_t word = 0;
-    int shift = pt->rev ? 0 : pt->bytes * 8;
-    for (int k = 0; k < pt->ncomp; k++) {
-        int bits = pt->bits[k];
-        value v = fetch(ctx, comp[k], x, y);
-        uint32_t q = (uint32_t)round_half_up(v.f * (double)((1u << bits) - 1u));
-        if (pt->rev) {
-            word |= q << shift;
-            shift += bits;
-        } else {
-            shift -= bits;
-            word |= q << shift;
-        }
-    }
-    if (pt->bytes == 1) {
-        *dst = (uint8_t)word;
-    } else if (pt->bytes == 2) {
-        uint16_t h = (uint16_t)word;
-        swap_store(dst, &h, 2, swap);
-    } else {
-        swap_store(dst, &word, 4, swap);
-    }
-}
-
-/* Fast path: GL_RGBA / GL_UNSIGNED_BYTE from a 4-byte buffer, no byte swapping needed. */
-static void read_rgba8_row(const sgl_context *ctx, uint8_t *dst, int x, int y, int n)
-{
-    const sgl_framebuffer *fb = &ctx->fb;
-    size_t stride = (size_t)(fb->row_length > 0 ? fb->row_length : fb->width) * 4u;
-    int mem_row = fb->y_up ? y : fb->height - 1 - y;
-    const uint8_t *p = (const uint8_t *)fb->color + (size_t)mem_row * stride + (size_t)x * 4u;
-    if (fb->format == OSMESA_RGBA) {
-        memcpy(dst, p, (size_t)n * 4u);
-        return;
-    }
-    int ro = fb->format == OSMESA_BGRA ? 2 : 1, go = fb->format == OSMESA_BGRA ? 1 : 2;
-    int bo = fb->format == OSMESA_BGRA ? 0 : 3, ao = fb->format == OSMESA_BGRA ? 3 : 0;
-    for (int i = 0; i < n; i++, p += 4, dst += 4) {
-        dst[0] = p[ro];
-        dst[1] = p[go];
-        dst[2] = p[bo];
-        dst[3] = p[ao];
+    float rgba[4];
+    for (int i = 0; i < n; i++, v += 4) {
+        for (int c = 0; c < 4; c++)
+            rgba[c] = v[c].f;
+        sgl_pixel_transfer_rgba(ctx, rgba, 1);
+        for (int c = 0; c < 4; c++)
+            v[c] = sgl_pixel_value_f(rgba[c] > 0.0f ? (rgba[c] < 1.0f ? rgba[c] : 1.0f) : 0.0f);
     }
 }
 
@@ -360,21 +88,9 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
         sgl_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    char comp[4];
-    int ncomp = format_components(format, comp);
-    int tsize = type_size(type);
-    if (ncomp == 0 || tsize < 0) {
-        sgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    const packed_type *pt = find_packed(type);
-    bool bitmap = type == GL_BITMAP;
-    if (bitmap && format != GL_STENCIL_INDEX && format != GL_COLOR_INDEX) {
-        sgl_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    if (pt && !(pt->rgb ? format == GL_RGB : (format == GL_RGBA || format == GL_BGRA))) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+    GLenum err = sgl_pack_check(format, type);
+    if (err != GL_NO_ERROR) {
+        sgl_error(ctx, err);
         return;
     }
     /* An RGBA context has no colour indices; depth and stencil need their buffers. */
@@ -386,26 +102,6 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
     if (width == 0 || height == 0 || !pixels)
         return;
 
-    /* Layout of the client image (spec 4.3.2 via 3.6.4): row length l, element size s, group
-     * of n components; rows are padded to the alignment a when s < a... */
-    const sgl_pixel_store *ps = &ctx->pack;
-    size_t l = (size_t)(ps->row_length > 0 ? ps->row_length : width);
-    size_t a = (size_t)ps->alignment;
-    size_t group, row_bytes;
-    if (bitmap) {
-        /* ...bitmaps are bit-packed, 8 pixels per byte, rows padded to a bytes. */
-        group = 0;
-        row_bytes = a * ((l + 8 * a - 1) / (8 * a));
-    } else {
-        size_t s = pt ? (size_t)pt->bytes : (size_t)tsize;
-        group = pt ? s : s * (size_t)ncomp;
-        row_bytes = l * group;
-        if (s < a)
-            row_bytes = a * ((row_bytes + a - 1) / a);
-    }
-    uint8_t *base = (uint8_t *)pixels + (size_t)ps->skip_rows * row_bytes;
-    bool swap = ps->swap_bytes;
-
     /* Only pixels inside the framebuffer are read; the rest of the client image is untouched. */
     int64_t x0 = x < 0 ? 0 : x, y0 = y < 0 ? 0 : y;
     int64_t x1 = (int64_t)x + width, y1 = (int64_t)y + height;
@@ -413,36 +109,463 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
     if (y1 > ctx->fb.height) y1 = ctx->fb.height;
     if (x0 >= x1 || y0 >= y1)
         return; /* the rectangle misses the framebuffer: nothing to read */
-    bool fast = format == GL_RGBA && type == GL_UNSIGNED_BYTE && ctx->fb.bytes_per_pixel == 4;
+    const sgl_pixel_store *ps = &ctx->pack;
+    bool transfer = format == GL_DEPTH_COMPONENT ? sgl_pixel_transfer_depth_active(ctx)
+                    : format == GL_STENCIL_INDEX
+                        ? ctx->pixel.index_shift != 0 || ctx->pixel.index_offset != 0
+                        : sgl_pixel_transfer_rgba_active(ctx);
+    bool fast = format == GL_RGBA && type == GL_UNSIGNED_BYTE && ctx->fb.bytes_per_pixel == 4 &&
+                !transfer;
+    size_t row_bytes = sgl_pixel_row_bytes(ps, width, format, type);
+    uint8_t *base = (uint8_t *)pixels + (size_t)ps->skip_rows * row_bytes +
+                    (size_t)ps->skip_pixels * 4u;
+    /* Spans of at most 64 pixels, so the values fit a fixed buffer on the stack. */
+    sgl_pixel_value v[64 * 4];
     for (int64_t wy = y0; wy < y1; wy++) {
-        uint8_t *row = base + (size_t)(wy - y) * row_bytes;
-        if (bitmap) {
-            for (int64_t wx = x0; wx < x1; wx++) {
-                size_t bit = (size_t)ps->skip_pixels + (size_t)(wx - x);
-                uint8_t *d = row + bit / 8;
-                int shift = ps->lsb_first ? (int)(bit % 8) : 7 - (int)(bit % 8);
-                value v = fetch(ctx, 'S', (int)wx, (int)wy);
-                if (v.idx & 1)
-                    *d = (uint8_t)(*d | (1u << shift));
-                else
-                    *d = (uint8_t)(*d & ~(1u << shift));
-            }
-            continue;
-        }
-        uint8_t *d = row + ((size_t)ps->skip_pixels + (size_t)(x0 - x)) * group;
         if (fast) {
-            read_rgba8_row(ctx, d, (int)x0, (int)wy, (int)(x1 - x0));
+            sgl_fb_read_rgba8_span(ctx, (int)x0, (int)wy,
+                                   (int)(x1 - x0), base + (size_t)(wy - y) * row_bytes +
+                                                       (size_t)(x0 - x) * 4u);
             continue;
         }
-        for (int64_t wx = x0; wx < x1; wx++, d += group) {
-            if (pt) {
-                store_packed(ctx, d, pt, comp, (int)wx, (int)wy, swap);
-                continue;
+        for (int64_t wx = x0; wx < x1; wx += 64) {
+            int n = x1 - wx < 64 ? (int)(x1 - wx) : 64;
+            if (format == GL_DEPTH_COMPONENT) {
+                sgl_fb_read_depth_values(ctx, (int)wx, (int)wy, n, v);
+                if (transfer)
+                    for (int i = 0; i < n; i++) {
+                        float z = v[i].f;
+                        sgl_pixel_transfer_depth(ctx, &z, 1);
+                        v[i] = sgl_pixel_value_f(z);
+                    }
+            } else if (format == GL_STENCIL_INDEX) {
+                uint8_t st[64];
+                uint32_t idx[64];
+                sgl_fb_read_stencil(ctx, (int)wx, (int)wy, n, 1, st);
+                for (int i = 0; i < n; i++)
+                    idx[i] = st[i];
+                sgl_pixel_transfer_index(ctx, idx, (size_t)n);
+                for (int i = 0; i < n; i++) {
+                    v[i] = sgl_pixel_value_f((float)idx[i]);
+                    v[i].u32 = idx[i];
+                }
+            } else {
+                sgl_fb_read_color_values(ctx, (int)wx, (int)wy, n, v);
+                if (transfer)
+                    transfer_values(ctx, v, n);
             }
-            for (int k = 0; k < ncomp; k++) {
-                value v = fetch(ctx, comp[k], (int)wx, (int)wy);
-                store(d + (size_t)k * (size_t)tsize, type, &v, swap);
-            }
+            sgl_pack_span(ps, width, (int)(wy - y), (int)(wx - x), n, format, type, v, pixels);
         }
     }
+}
+
+/* ---- glPixelTransfer, glPixelZoom ---------------------------------------------------------------- */
+
+/* float -> int as Mesa's glPixelTransferf stores GL_INDEX_SHIFT / GL_INDEX_OFFSET: truncation
+ * (2.7 -> 2); clamped first so huge values and NaN convert without overflow. */
+static GLint trunc_int(GLfloat v)
+{
+    if (!(v == v))
+        return 0;
+    return v >= 2147483520.0f ? 2147483520 : v <= -2147483520.0f ? -2147483520 : (GLint)v;
+}
+
+void GLAPIENTRY glPixelTransferf(GLenum pname, GLfloat param)
+{
+    SGL_GET_CONTEXT(ctx);
+    SGL_SAVE(ctx, PixelTransferf, pname, param);
+    SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
+    struct sgl_pixel_transfer *p = &ctx->pixel;
+    switch (pname) {
+    case GL_RED_SCALE: case GL_GREEN_SCALE: case GL_BLUE_SCALE:
+        p->scale[pname == GL_RED_SCALE ? 0 : pname == GL_GREEN_SCALE ? 1 : 2] = param; break;
+    case GL_ALPHA_SCALE: p->scale[3] = param; break;
+    case GL_RED_BIAS: p->bias[0] = param; break;
+    case GL_GREEN_BIAS: p->bias[1] = param; break;
+    case GL_BLUE_BIAS: p->bias[2] = param; break;
+    case GL_ALPHA_BIAS: p->bias[3] = param; break;
+    case GL_DEPTH_SCALE: p->depth_scale = param; break;
+    case GL_DEPTH_BIAS: p->depth_bias = param; break;
+    case GL_INDEX_SHIFT: p->index_shift = trunc_int(param); break;
+    case GL_INDEX_OFFSET: p->index_offset = trunc_int(param); break;
+    /* Pixel maps (glPixelMap) are not implemented: the flags are kept for glGet and the
+     * attribute stack, and the maps stay the one-entry identity-less defaults (colour indices
+     * map to 0); GL_MAP_COLOR / GL_MAP_STENCIL have no effect. */
+    case GL_MAP_COLOR: p->map_color = param != 0.0f; break;
+    case GL_MAP_STENCIL: p->map_stencil = param != 0.0f; break;
+    default: sgl_error(ctx, GL_INVALID_ENUM); return;
+    }
+    /* Read when pixels are transferred: no derived state. */
+}
+
+void GLAPIENTRY glPixelTransferi(GLenum pname, GLint param)
+{
+    glPixelTransferf(pname, (GLfloat)param); /* as Mesa, and recorded that way in lists */
+}
+
+void GLAPIENTRY glPixelZoom(GLfloat xfactor, GLfloat yfactor)
+{
+    SGL_GET_CONTEXT(ctx);
+    SGL_SAVE(ctx, PixelZoom, xfactor, yfactor);
+    SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
+    ctx->pixel.zoom[0] = xfactor;
+    ctx->pixel.zoom[1] = yfactor;
+}
+
+/* ---- glDrawPixels, glCopyPixels, glBitmap ------------------------------------------------------- */
+
+/* Colour values after pixel transfer, clamped to [0,1] (spec 3.6.5 "final conversion"). */
+static void transfer_clamp_rgba(const sgl_context *ctx, float *rgba, size_t n)
+{
+    if (sgl_pixel_transfer_rgba_active(ctx))
+        sgl_pixel_transfer_rgba(ctx, rgba, n);
+    for (size_t i = 0; i < 4 * n; i++)
+        rgba[i] = rgba[i] > 0.0f ? (rgba[i] < 1.0f ? rgba[i] : 1.0f) : 0.0f;
+}
+
+/* The window position of a pixel rectangle's lower-left corner: Mesa rounds the raster position
+ * to the nearest integer, halves away from zero (its glDrawPixels / glCopyPixels), and zooms
+ * from there (measured: zoom 0.5 at x = 170.25 puts image column 3 on pixel 171, i.e. the
+ * rectangle starts at 170). Clamped so absurd positions stay finite in double. */
+static double raster_round(float v)
+{
+    double d = v == v ? v : 0.0;
+    d = d > 1e9 ? 1e9 : d < -1e9 ? -1e9 : d;
+    return d >= 0.0 ? floor(d + 0.5) : -floor(-d + 0.5);
+}
+
+/* Bytes for n elements of size s, or 0 when that overflows size_t. */
+static size_t image_bytes(size_t n, size_t s)
+{
+    return n > SIZE_MAX / s ? 0 : n * s;
+}
+
+static void *image_alloc(sgl_context *ctx, size_t n, size_t s)
+{
+    size_t bytes = image_bytes(n, s);
+    void *p = bytes ? sgl_malloc(bytes) : NULL;
+    if (!p)
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+    return p;
+}
+
+/* Display lists: glDrawPixels and glBitmap would have to store the unpacked image at compile
+ * time (spec 5.4), which needs an out-of-line data kind in dlist.c that does not exist yet.
+ * Until then they are neither recorded nor executed in GL_COMPILE mode, and only executed in
+ * GL_COMPILE_AND_EXECUTE mode. */
+#define SGL_SKIP_IN_COMPILE(ctx)                                                                  \
+    do {                                                                                          \
+        if ((ctx)->list_compiling && !(ctx)->list_execute)                                        \
+            return;                                                                               \
+    } while (0)
+
+void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type,
+                             const GLvoid *pixels)
+{
+    SGL_GET_CONTEXT(ctx);
+    SGL_SKIP_IN_COMPILE(ctx);
+    SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
+    /* Error order as Mesa: size, then format/type (sgl_unpack_check), then buffers. */
+    if (width < 0 || height < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    GLenum err = sgl_unpack_check(format, type);
+    if (err != GL_NO_ERROR) {
+        sgl_error(ctx, err);
+        return;
+    }
+    if ((format == GL_DEPTH_COMPONENT && !ctx->fb.depth) ||
+        (format == GL_STENCIL_INDEX && !ctx->fb.stencil)) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    /* An invalid raster position draws nothing (spec 3.6.4); so does a missing image. */
+    if (!ctx->raster_pos.valid || width == 0 || height == 0 || !pixels || !ctx->fb.color)
+        return;
+    size_t n = (size_t)width * (size_t)height;
+    sgl_pixel_rect r;
+    memset(&r, 0, sizeof r);
+    r.width = width;
+    r.height = height;
+    r.x = raster_round(ctx->raster_pos.win[0]);
+    r.y = raster_round(ctx->raster_pos.win[1]);
+    r.zoom_x = ctx->pixel.zoom[0];
+    r.zoom_y = ctx->pixel.zoom[1];
+    void *img = NULL;
+    if (format == GL_DEPTH_COMPONENT) {
+        float *z = img = image_alloc(ctx, n, sizeof(float));
+        if (!z)
+            return;
+        sgl_unpack_depth(&ctx->unpack, width, height, type, pixels, z);
+        if (sgl_pixel_transfer_depth_active(ctx))
+            sgl_pixel_transfer_depth(ctx, z, n);
+        r.kind = SGL_PIXELS_DEPTH;
+        r.depth = z;
+    } else if (format == GL_STENCIL_INDEX) {
+        uint32_t *idx = img = image_alloc(ctx, n, sizeof(uint32_t));
+        if (!idx)
+            return;
+        sgl_unpack_index(&ctx->unpack, width, height, type, pixels, idx);
+        sgl_pixel_transfer_index(ctx, idx, n);
+        r.kind = SGL_PIXELS_STENCIL;
+        r.index = idx;
+    } else {
+        float *rgba = img = image_alloc(ctx, n, 4 * sizeof(float));
+        if (!rgba)
+            return;
+        if (format == GL_COLOR_INDEX) {
+            /* Colour indices become RGBA through the GL_PIXEL_MAP_I_TO_* maps (spec 3.6.5),
+             * whose default is one entry of 0: every index gives (0, 0, 0, 0), as in Mesa. */
+            memset(rgba, 0, n * 4 * sizeof(float));
+        } else {
+            sgl_unpack_rgba(&ctx->unpack, width, height, format, type, pixels, rgba);
+        }
+        transfer_clamp_rgba(ctx, rgba, n);
+        r.kind = SGL_PIXELS_COLOR;
+        r.rgba = rgba;
+    }
+    sgl_pixels_draw(ctx, &r);
+    sgl_free(img);
+}
+
+void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type)
+{
+    SGL_GET_CONTEXT(ctx);
+    SGL_SAVE(ctx, CopyPixels, x, y, width, height, type);
+    SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
+    if (width < 0 || height < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if ((type == GL_DEPTH && !ctx->fb.depth) || (type == GL_STENCIL && !ctx->fb.stencil)) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    if (!ctx->raster_pos.valid || !ctx->fb.color)
+        return;
+    /* Source pixels outside the framebuffer are undefined (spec 4.3.3); like Mesa, the source
+     * rectangle is clipped to the framebuffer and the destination moved with it. The whole
+     * source is read before anything is drawn, so overlapping rectangles copy correctly. */
+    int64_t x0 = x < 0 ? 0 : x, y0 = y < 0 ? 0 : y;
+    int64_t x1 = (int64_t)x + width, y1 = (int64_t)y + height;
+    if (x1 > ctx->fb.width) x1 = ctx->fb.width;
+    if (y1 > ctx->fb.height) y1 = ctx->fb.height;
+    if (x0 >= x1 || y0 >= y1)
+        return;
+    int w = (int)(x1 - x0), h = (int)(y1 - y0);
+    size_t n = (size_t)w * (size_t)h;
+    sgl_pixel_rect r;
+    memset(&r, 0, sizeof r);
+    r.width = w;
+    r.height = h;
+    r.zoom_x = ctx->pixel.zoom[0];
+    r.zoom_y = ctx->pixel.zoom[1];
+    r.x = raster_round(ctx->raster_pos.win[0]) + (double)(x0 - x) * r.zoom_x;
+    r.y = raster_round(ctx->raster_pos.win[1]) + (double)(y0 - y) * r.zoom_y;
+    void *img = NULL;
+    if (type == GL_DEPTH) {
+        float *z = img = image_alloc(ctx, n, sizeof(float));
+        if (!z)
+            return;
+        sgl_fb_read_depth(ctx, (int)x0, (int)y0, w, h, z);
+        if (sgl_pixel_transfer_depth_active(ctx))
+            sgl_pixel_transfer_depth(ctx, z, n);
+        r.kind = SGL_PIXELS_DEPTH;
+        r.depth = z;
+    } else if (type == GL_STENCIL) {
+        uint32_t *idx = img = image_alloc(ctx, n, sizeof(uint32_t) + 1);
+        if (!idx)
+            return;
+        uint8_t *st = (uint8_t *)(idx + n);
+        sgl_fb_read_stencil(ctx, (int)x0, (int)y0, w, h, st);
+        for (size_t i = 0; i < n; i++)
+            idx[i] = st[i];
+        sgl_pixel_transfer_index(ctx, idx, n);
+        r.kind = SGL_PIXELS_STENCIL;
+        r.index = idx;
+    } else {
+        float *rgba = img = image_alloc(ctx, n, 4 * sizeof(float));
+        if (!rgba)
+            return;
+        sgl_fb_read_rgba(ctx, (int)x0, (int)y0, w, h, rgba);
+        transfer_clamp_rgba(ctx, rgba, n);
+        r.kind = SGL_PIXELS_COLOR;
+        r.rgba = rgba;
+    }
+    sgl_pixels_draw(ctx, &r);
+    sgl_free(img);
+}
+
+void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig,
+                         GLfloat xmove, GLfloat ymove, const GLubyte *bitmap)
+{
+    SGL_GET_CONTEXT(ctx);
+    SGL_SKIP_IN_COMPILE(ctx);
+    SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
+    if (width < 0 || height < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    /* Spec 3.7: with an invalid raster position nothing is drawn and the position does not
+     * move. */
+    struct sgl_raster_pos *rp = &ctx->raster_pos;
+    if (!rp->valid)
+        return;
+    if (bitmap && width > 0 && height > 0 && ctx->fb.color) {
+        uint8_t *bits = image_alloc(ctx, (size_t)width * (size_t)height, 1);
+        if (!bits)
+            return;
+        sgl_unpack_bitmap(&ctx->unpack, width, height, bitmap, bits);
+        sgl_pixel_rect r;
+        memset(&r, 0, sizeof r);
+        r.kind = SGL_PIXELS_BITMAP;
+        r.width = width;
+        r.height = height;
+        /* Bitmap pixel (i, j) is window pixel (floor(xr - xo) + i, floor(yr - yo) + j); Mesa
+         * adds 1e-4 before the floor so that positions computed as 9.99999 land on pixel 10
+         * (its _mesa_Bitmap), and so do we. The pixel zoom does not apply. */
+        r.x = floor((double)(rp->win[0] + 0.0001f - xorig));
+        r.y = floor((double)(rp->win[1] + 0.0001f - yorig));
+        r.zoom_x = r.zoom_y = 1.0;
+        r.bits = bits;
+        sgl_pixels_draw(ctx, &r);
+        sgl_free(bits);
+    }
+    rp->win[0] += xmove;
+    rp->win[1] += ymove;
+}
+
+/* ---- glAccum, glClearAccum ------------------------------------------------------------------------ */
+
+void GLAPIENTRY glAccum(GLenum op, GLfloat value)
+{
+    SGL_GET_CONTEXT(ctx);
+    SGL_SAVE(ctx, Accum, op, value);
+    SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
+    if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD) {
+        sgl_error(ctx, GL_INVALID_ENUM); /* checked before the buffer, as Mesa */
+        return;
+    }
+    if (!ctx->fb.accum) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    sgl_accum(ctx, op, value);
+}
+
+static float clamp_pm1(GLfloat v)
+{
+    return v > -1.0f ? (v < 1.0f ? v : 1.0f) : (v == v ? -1.0f : 0.0f);
+}
+
+void GLAPIENTRY glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha)
+{
+    SGL_GET_CONTEXT(ctx);
+    SGL_SAVE(ctx, ClearAccum, red, green, blue, alpha);
+    SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
+    /* Clamped to [-1, 1] when set (spec 4.2.3; Mesa reads back 2 as 1). */
+    ctx->clear_accum[0] = clamp_pm1(red);
+    ctx->clear_accum[1] = clamp_pm1(green);
+    ctx->clear_accum[2] = clamp_pm1(blue);
+    ctx->clear_accum[3] = clamp_pm1(alpha);
+}
+
+/* ---- glGet and the attribute stack -------------------------------------------------------------- */
+
+/* GL 3.0 compatibility name of Mesa's raster secondary colour query (glext.h may lack it). */
+#ifndef GL_CURRENT_RASTER_SECONDARY_COLOR
+#define GL_CURRENT_RASTER_SECONDARY_COLOR 0x845F
+#endif
+
+int sgl_pixels_get(const sgl_context *ctx, GLenum pname, double *v, int *kind)
+{
+    const struct sgl_raster_pos *r = &ctx->raster_pos;
+    const struct sgl_pixel_transfer *p = &ctx->pixel;
+    *kind = SGL_GET_FLOAT;
+    switch (pname) {
+    case GL_CURRENT_RASTER_POSITION:
+        for (int i = 0; i < 4; i++) v[i] = r->win[i];
+        return 4;
+    case GL_CURRENT_RASTER_POSITION_VALID: *kind = SGL_GET_BOOL; v[0] = r->valid; return 1;
+    case GL_CURRENT_RASTER_COLOR:
+        *kind = SGL_GET_NORM;
+        for (int i = 0; i < 4; i++) v[i] = r->color[i];
+        return 4;
+    case GL_CURRENT_RASTER_SECONDARY_COLOR:
+        *kind = SGL_GET_NORM;
+        for (int i = 0; i < 4; i++) v[i] = r->secondary[i];
+        return 4;
+    case GL_CURRENT_RASTER_TEXTURE_COORDS:
+        for (int i = 0; i < 4; i++) v[i] = r->tex[ctx->active_texture][i];
+        return 4;
+    case GL_CURRENT_RASTER_DISTANCE: v[0] = r->distance; return 1;
+    case GL_CURRENT_RASTER_INDEX: v[0] = r->index; return 1;
+    case GL_RED_SCALE: v[0] = p->scale[0]; return 1;
+    case GL_GREEN_SCALE: v[0] = p->scale[1]; return 1;
+    case GL_BLUE_SCALE: v[0] = p->scale[2]; return 1;
+    case GL_ALPHA_SCALE: v[0] = p->scale[3]; return 1;
+    case GL_RED_BIAS: v[0] = p->bias[0]; return 1;
+    case GL_GREEN_BIAS: v[0] = p->bias[1]; return 1;
+    case GL_BLUE_BIAS: v[0] = p->bias[2]; return 1;
+    case GL_ALPHA_BIAS: v[0] = p->bias[3]; return 1;
+    case GL_DEPTH_SCALE: v[0] = p->depth_scale; return 1;
+    case GL_DEPTH_BIAS: v[0] = p->depth_bias; return 1;
+    case GL_INDEX_SHIFT: *kind = SGL_GET_INT; v[0] = p->index_shift; return 1;
+    case GL_INDEX_OFFSET: *kind = SGL_GET_INT; v[0] = p->index_offset; return 1;
+    case GL_MAP_COLOR: *kind = SGL_GET_BOOL; v[0] = p->map_color; return 1;
+    case GL_MAP_STENCIL: *kind = SGL_GET_BOOL; v[0] = p->map_stencil; return 1;
+    case GL_ZOOM_X: v[0] = p->zoom[0]; return 1;
+    case GL_ZOOM_Y: v[0] = p->zoom[1]; return 1;
+    case GL_ACCUM_CLEAR_VALUE:
+        *kind = SGL_GET_NORM;
+        for (int i = 0; i < 4; i++) v[i] = ctx->clear_accum[i];
+        return 4;
+    /* The pixel maps keep their initial one-entry size (glPixelMap is not implemented); the
+     * largest table Mesa accepts is 256 entries. */
+    case GL_PIXEL_MAP_I_TO_I_SIZE: case GL_PIXEL_MAP_S_TO_S_SIZE: case GL_PIXEL_MAP_I_TO_R_SIZE:
+    case GL_PIXEL_MAP_I_TO_G_SIZE: case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
+    case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE: case GL_PIXEL_MAP_B_TO_B_SIZE:
+    case GL_PIXEL_MAP_A_TO_A_SIZE:
+        *kind = SGL_GET_INT; v[0] = 1; return 1;
+    case GL_MAX_PIXEL_MAP_TABLE: *kind = SGL_GET_INT; v[0] = 256; return 1;
+    default: return 0;
+    }
+}
+
+void sgl_pixels_save_raster(const sgl_context *ctx, void *out)
+{
+    memcpy(out, &ctx->raster_pos, sizeof ctx->raster_pos);
+}
+
+bool sgl_pixels_restore_raster(sgl_context *ctx, const void *in)
+{
+    memcpy(&ctx->raster_pos, in, sizeof ctx->raster_pos);
+    return true; /* read when pixels are drawn: nothing derived */
+}
+
+void sgl_pixels_save_mode(const sgl_context *ctx, void *out)
+{
+    memcpy(out, &ctx->pixel, sizeof ctx->pixel);
+}
+
+bool sgl_pixels_restore_mode(sgl_context *ctx, const void *in)
+{
+    memcpy(&ctx->pixel, in, sizeof ctx->pixel);
+    return true;
+}
+
+void sgl_pixels_save_accum(const sgl_context *ctx, void *out)
+{
+    memcpy(out, ctx->clear_accum, sizeof ctx->clear_accum);
+}
+
+bool sgl_pixels_restore_accum(sgl_context *ctx, const void *in)
+{
+    memcpy(ctx->clear_accum, in, sizeof ctx->clear_accum);
+    return true;
 }

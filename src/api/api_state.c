@@ -184,7 +184,8 @@ void GLAPIENTRY glShadeModel(GLenum mode)
 {
     PRELUDE(ctx);
     SGL_SAVE(ctx, ShadeModel, mode);
-    if (mode != GL_FLAT && mode != GL_SMOOTH) {
+    /* GL_PHONG_WIN: GL_WIN_phong_shading, lighting per fragment (transform.c, phong.c). */
+    if (mode != GL_FLAT && mode != GL_SMOOTH && mode != GL_PHONG_WIN) {
         sgl_error(ctx, GL_INVALID_ENUM);
         return;
     }
@@ -239,6 +240,7 @@ void GLAPIENTRY glHint(GLenum target, GLenum mode)
     case GL_LINE_SMOOTH_HINT: ctx->hint_line_smooth = mode; break;
     case GL_POLYGON_SMOOTH_HINT: ctx->hint_polygon_smooth = mode; break;
     case GL_FOG_HINT: ctx->hint_fog = mode; break;
+    case GL_PHONG_HINT_WIN: ctx->hint_phong = mode; break; /* GL_WIN_phong_shading */
     default: sgl_error(ctx, GL_INVALID_ENUM); return;
     }
 }

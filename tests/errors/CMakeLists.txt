@@ -26,8 +26,12 @@ set(SGL_ERRORS_GROUPS
   errors_dlist
   errors_arrays
   errors_pixels
+  errors_raster
+  errors_texture
+  errors_fragment
   attrib_stack
   osmesa_api
+  errors_select
 )
 
 function(sgl_errors_program target group)

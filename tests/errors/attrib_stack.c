@@ -223,25 +223,25 @@ static void current_bit(void)
     glNormal3f(1, 0, 0);
     glTexCoord4f(1, 2, 3, 4);
     glEdgeFlag(GL_FALSE);
-    LATER(glRasterPos2f(0, 0)); /* window (T_W/2, T_H/2), latches the color above */
+    glRasterPos2f(0, 0); /* window (T_W/2, T_H/2), latches the color above */
     CHECK_ERR(GL_NO_ERROR, glPushAttrib(GL_CURRENT_BIT));
     glColor4f(1, 1, 1, 1);
     glNormal3f(0, 0, 1);
     glTexCoord4f(0, 0, 0, 1);
     glEdgeFlag(GL_TRUE);
-    LATER(glRasterPos2f(-1, -1));
+    glRasterPos2f(-1, -1);
     CHECK_ERR(GL_NO_ERROR, glPopAttrib());
     CHECK_GETF(GL_CURRENT_COLOR, 0.25f, 0.5f, 0.75f, 1);
     CHECK_GETF(GL_CURRENT_NORMAL, 1, 0, 0);
     CHECK_GETF(GL_CURRENT_TEXTURE_COORDS, 1, 2, 3, 4);
     CHECK_GETI(GL_EDGE_FLAG, GL_FALSE);
-    LATER(CHECK_GETF(GL_CURRENT_RASTER_POSITION, T_W / 2.0f, T_H / 2.0f, 0.5f, 1));
-    LATER(CHECK_GETF(GL_CURRENT_RASTER_COLOR, 0.25f, 0.5f, 0.75f, 1));
+    CHECK_GETF(GL_CURRENT_RASTER_POSITION, T_W / 2.0f, T_H / 2.0f, 0.5f, 1);
+    CHECK_GETF(GL_CURRENT_RASTER_COLOR, 0.25f, 0.5f, 0.75f, 1);
     glColor4f(1, 1, 1, 1);
     glNormal3f(0, 0, 1);
     glTexCoord4f(0, 0, 0, 1);
     glEdgeFlag(GL_TRUE);
-    LATER(glRasterPos4f(-1, -1, -1, 1));
+    glRasterPos4f(-1, -1, -1, 1);
 }
 
 static void color_buffer_bit(void)

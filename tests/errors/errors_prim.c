@@ -96,8 +96,8 @@ static void allowed_inside(void)
 static void not_allowed_inside(void)
 {
     float px[4] = { 42, 42, 42, 42 };
-    LATER(CHECK_ERR(GL_INVALID_OPERATION, glBegin(GL_POINTS); glRasterPos2f(0.5f, 0.5f); glEnd());
-          CHECK_GETF(GL_CURRENT_RASTER_POSITION, 0, 0, 0, 1));
+    CHECK_ERR(GL_INVALID_OPERATION, glBegin(GL_POINTS); glRasterPos2f(0.5f, 0.5f); glEnd());
+    CHECK_GETF(GL_CURRENT_RASTER_POSITION, 0, 0, 0, 1);
     CHECK_ERR(GL_INVALID_OPERATION, glBegin(GL_POINTS); glRectf(0, 0, 1, 1); glEnd());
     CHECK_ERR(GL_INVALID_OPERATION, glBegin(GL_POINTS); glReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, px); glEnd());
     CHECK(px[0] == 42);
@@ -123,7 +123,6 @@ static void not_allowed_inside(void)
  * centre at depth 0.5 (halfway through the default depth range). */
 static void raster_pos(void)
 {
-#if T_MESA || defined(T_HAVE_FRAGMENT_OPS)
     CHECK_ERR(GL_NO_ERROR, glRasterPos2f(0, 0));
     CHECK_GETF(GL_CURRENT_RASTER_POSITION, T_W / 2.0f, T_H / 2.0f, 0.5f, 1);
     CHECK_GETI(GL_CURRENT_RASTER_POSITION_VALID, GL_TRUE);
@@ -137,9 +136,6 @@ static void raster_pos(void)
     CHECK_GETI(GL_CURRENT_RASTER_POSITION_VALID, GL_FALSE);
     glRasterPos2f(0, 0);
     glColor4f(1, 1, 1, 1);
-#else
-    LATER();
-#endif
 }
 
 int main(void)

@@ -312,6 +312,7 @@ static const GLenum material_pnames[] = {
 static const GLenum hint_targets[] = {
     GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT,
     GL_POLYGON_SMOOTH_HINT, GL_FOG_HINT, GL_GENERATE_MIPMAP_HINT,
+    GL_PHONG_HINT_WIN, /* texgen: GL_WIN_phong_shading */
 };
 static const GLenum hint_modes[] = {GL_FASTEST, GL_NICEST, GL_DONT_CARE};
 static const GLenum pixel_store_pnames[] = {
@@ -354,7 +355,7 @@ static const GLenum compare_funcs[] = {
 };
 static const GLenum front_faces[] = {GL_CW, GL_CCW};
 static const GLenum polygon_modes[] = {GL_POINT, GL_LINE, GL_FILL};
-static const GLenum shade_models[] = {GL_FLAT, GL_SMOOTH};
+static const GLenum shade_models[] = {GL_FLAT, GL_SMOOTH, GL_PHONG_WIN /* texgen */};
 static const GLenum tex_units[] = {GL_TEXTURE0, GL_TEXTURE1, GL_TEXTURE2, GL_TEXTURE3,
                                    GL_TEXTURE4, GL_TEXTURE7, GL_TEXTURE31};
 static const GLenum array_types[] = {
@@ -1834,6 +1835,10 @@ static void op_light(fz *f)
 /* ---- Queries -----------------------------------------------------------------------------------
  */
 
+/* The selection and feedback buffers op_select gives GL (glGetPointerv may return them). */
+static GLuint fz_select_buf[1024];
+static GLfloat fz_feedback_buf[1024];
+
 static GLenum pick_get_pname(fz *f)
 {
     unsigned r = below(f, 100);
@@ -1916,7 +1921,9 @@ static void op_get(fz *f)
             fail(f, "glGetPointerv wrote two pointers");
         const uint8_t *p = out[0];
         if (!f->last_err && p && (p < f->abuf || p >= f->abuf + ABUF_SIZE) &&
-            out[0] != (GLvoid *)&out)
+            out[0] != (GLvoid *)&out &&
+            /* the selection and feedback buffers (op_select) */
+            p != (const uint8_t *)fz_select_buf && p != (const uint8_t *)fz_feedback_buf)
             fail(f, "glGetPointerv returned %p, which the client never gave", out[0]);
         break;
     }
@@ -2403,6 +2410,278 @@ static void op_read_pixels(fz *f)
     free(out);
 }
 
+/* Texturing (api_texture.c): objects, images of random format, type and size through the current
+ * unpack store (buffers sized from it, so any read outside is caught), copies, parameters,
+ * environment, texgen and their queries. */
+static const GLenum tex_targets[] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_PROXY_TEXTURE_1D,
+                                     GL_PROXY_TEXTURE_2D};
+static const GLenum tex_internal[] = {
+    1, 2, 3, 4, GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_INTENSITY,
+    GL_RGBA4, GL_RGB5, GL_R3_G3_B2, GL_RGB5_A1, GL_RGBA8, GL_LUMINANCE4_ALPHA4,
+    GL_DEPTH_COMPONENT, GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32,
+};
+static const GLenum tex_param_names[] = {
+    GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T,
+    GL_TEXTURE_WRAP_R, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD,
+    GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL, GL_TEXTURE_PRIORITY, GL_GENERATE_MIPMAP,
+    GL_TEXTURE_COMPARE_MODE, GL_TEXTURE_COMPARE_FUNC, GL_DEPTH_TEXTURE_MODE, GL_TEXTURE_RESIDENT,
+};
+static const GLenum tex_param_values[] = {
+    GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR,
+    GL_NEAREST_MIPMAP_LINEAR, GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER,
+    GL_MIRRORED_REPEAT, GL_COMPARE_R_TO_TEXTURE, GL_NONE, GL_LEQUAL, GL_GREATER, GL_LUMINANCE,
+    GL_INTENSITY, GL_ALPHA, 0, 1, 2, 3, 1000,
+};
+static const GLenum tex_level_pnames[] = {
+    GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT, GL_TEXTURE_BORDER, GL_TEXTURE_INTERNAL_FORMAT,
+    GL_TEXTURE_RED_SIZE, GL_TEXTURE_ALPHA_SIZE, GL_TEXTURE_LUMINANCE_SIZE,
+    GL_TEXTURE_DEPTH_SIZE,
+};
+static const GLenum tex_env_names[] = {
+    GL_TEXTURE_ENV_MODE, GL_TEXTURE_ENV_COLOR, GL_COMBINE_RGB, GL_COMBINE_ALPHA, GL_SOURCE0_RGB,
+    GL_SOURCE2_ALPHA, GL_OPERAND1_RGB, GL_OPERAND0_ALPHA, GL_RGB_SCALE, GL_ALPHA_SCALE,
+    GL_TEXTURE_LOD_BIAS,
+};
+static const GLenum tex_env_values[] = {
+    GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD, GL_COMBINE, GL_INTERPOLATE,
+    GL_DOT3_RGBA, GL_SUBTRACT, GL_TEXTURE, GL_TEXTURE1, GL_CONSTANT, GL_PRIMARY_COLOR,
+    GL_PREVIOUS, GL_SRC_COLOR, GL_ONE_MINUS_SRC_ALPHA, 1, 2, 4, 3,
+};
+static const GLenum tex_gen_names[] = {GL_TEXTURE_GEN_MODE, GL_OBJECT_PLANE, GL_EYE_PLANE};
+static const GLenum tex_gen_values[] = {GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP,
+                                        GL_REFLECTION_MAP, GL_NORMAL_MAP};
+
+static int tex_size(fz *f)
+{
+    if (chance(f, 85))
+        return range(f, 0, 33);
+    return chance(f, 50) ? range(f, -3, 130) : (chance(f, 50) ? 4097 + range(f, 0, 3) : any_int(f));
+}
+
+static void op_texture(fz *f)
+{
+    GLenum target = chance(f, 90) ? PICK(f, tex_targets) : PICK_ENUM(f, tex_targets);
+    GLenum t2 = chance(f, 50) ? GL_TEXTURE_2D : GL_TEXTURE_1D;
+    int level = chance(f, 85) ? range(f, 0, 4) : (chance(f, 50) ? range(f, -2, 14) : any_int(f));
+    GLfloat p[4] = {any_float(f), any_float(f), any_float(f), any_float(f)};
+    GLint ip[4] = {any_int(f), any_int(f), any_int(f), any_int(f)};
+    switch (below(f, 14)) {
+    case 0: case 1: {
+        GLuint names[4] = {0, 0, 0, 0};
+        int n = chance(f, 90) ? range(f, 0, 4) : -1;
+        if (chance(f, 50)) {
+            CALL(f, glGenTextures(n, names), "glGenTextures(%d, names)", n);
+        } else {
+            for (int i = 0; i < 4; i++)
+                names[i] = (GLuint)range(f, 0, 12);
+            CALL(f, glDeleteTextures(n, names), "glDeleteTextures(%d, (const GLuint[]){%u, %u, %u, %u})",
+                 n, names[0], names[1], names[2], names[3]);
+        }
+        break;
+    }
+    case 2: {
+        GLuint name = chance(f, 90) ? (GLuint)range(f, 0, 12) : (GLuint)any_int(f);
+        GLenum tg = chance(f, 90) ? t2 : PICK_ENUM(f, tex_targets);
+        CALL(f, glBindTexture(tg, name), "glBindTexture(%s, %u)", E(tg), name);
+        GLboolean r[2];
+        GLuint two[2] = {name, (GLuint)range(f, 0, 12)};
+        CALL(f, glIsTexture(name), "glIsTexture(%u)", name);
+        CALL(f, glAreTexturesResident(2, two, r), "glAreTexturesResident(2, (const GLuint[]){%u, %u}, r)",
+             two[0], two[1]);
+        GLclampf pr[2] = {p[0], p[1]};
+        CALL(f, glPrioritizeTextures(2, two, pr),
+             "glPrioritizeTextures(2, (const GLuint[]){%u, %u}, (const GLclampf[]){%s, %s})",
+             two[0], two[1], F(pr[0]), F(pr[1]));
+        break;
+    }
+    case 3: case 4: case 5: {
+        /* An image from client memory of the size the unpack store says it reads. */
+        GLenum format = chance(f, 90) ? PICK(f, read_formats) : PICK_ENUM(f, read_formats);
+        GLenum type = chance(f, 90) ? PICK(f, read_types) : PICK_ENUM(f, read_types);
+        GLenum ifmt = chance(f, 90) ? PICK(f, tex_internal) : PICK_ENUM(f, tex_internal);
+        if (chance(f, 60) && (ifmt == GL_DEPTH_COMPONENT || ifmt == GL_DEPTH_COMPONENT16 ||
+                              ifmt == GL_DEPTH_COMPONENT24 || ifmt == GL_DEPTH_COMPONENT32))
+            format = GL_DEPTH_COMPONENT;
+        int w = tex_size(f), h = tex_size(f), border = chance(f, 90) ? range(f, 0, 1) : range(f, -1, 3);
+        int xo = range(f, -2, 20), yo = range(f, -2, 20);
+        bool sub = chance(f, 35), one_d = chance(f, 30);
+        GLint unpack[4] = {-1, -1, -1, -1};
+        glGetIntegerv(GL_UNPACK_ROW_LENGTH, &unpack[0]);
+        glGetIntegerv(GL_UNPACK_SKIP_PIXELS, &unpack[1]);
+        glGetIntegerv(GL_UNPACK_SKIP_ROWS, &unpack[2]);
+        glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpack[3]);
+        bool known = unpack[0] >= 0 && unpack[1] >= 0 && unpack[2] >= 0 && unpack[3] >= 1;
+        glGetError();
+        uint64_t size = known ? read_size(format, type, w, one_d ? 1 : h, unpack) : UINT64_MAX;
+        bool null = chance(f, 10) || size == UINT64_MAX || size > (4u << 20);
+        if (null || size == 0)
+            size = 1;
+        uint8_t *px = alloc_guarded((size_t)size);
+        fill(f, px, (size_t)size);
+        const void *src = null ? NULL : px;
+        if (one_d && sub)
+            CALL(f, glTexSubImage1D(GL_TEXTURE_1D, level, xo, w, format, type, src),
+                 "glTexSubImage1D(GL_TEXTURE_1D, %d, %d, %d, %s, %s, %s)", level, xo, w, E(format),
+                 E(type), null ? "NULL" : "px");
+        else if (one_d)
+            CALL(f, glTexImage1D(target, level, (GLint)ifmt, w, border, format, type, src),
+                 "glTexImage1D(%s, %d, %s, %d, %d, %s, %s, %s)", E(target), level, E(ifmt), w,
+                 border, E(format), E(type), null ? "NULL" : "px");
+        else if (sub)
+            CALL(f, glTexSubImage2D(GL_TEXTURE_2D, level, xo, yo, w, h, format, type, src),
+                 "glTexSubImage2D(GL_TEXTURE_2D, %d, %d, %d, %d, %d, %s, %s, %s)", level, xo, yo,
+                 w, h, E(format), E(type), null ? "NULL" : "px");
+        else
+            CALL(f, glTexImage2D(target, level, (GLint)ifmt, w, h, border, format, type, src),
+                 "glTexImage2D(%s, %d, %s, %d, %d, %d, %s, %s, %s)", E(target), level, E(ifmt), w,
+                 h, border, E(format), E(type), null ? "NULL" : "px");
+        check_guard(f, px, (size_t)size, "glTexImage source");
+        free(px);
+        break;
+    }
+    case 6: {
+        GLenum ifmt = chance(f, 90) ? PICK(f, tex_internal) : PICK_ENUM(f, tex_internal);
+        int x = range(f, -20, 80), y = range(f, -20, 80), w = tex_size(f), h = tex_size(f);
+        int xo = range(f, -2, 20), yo = range(f, -2, 20);
+        switch (below(f, 4)) {
+        case 0:
+            CALL(f, glCopyTexImage1D(GL_TEXTURE_1D, level, ifmt, x, y, w, 0),
+                 "glCopyTexImage1D(GL_TEXTURE_1D, %d, %s, %d, %d, %d, 0)", level, E(ifmt), x, y, w);
+            break;
+        case 1:
+            CALL(f, glCopyTexImage2D(target, level, ifmt, x, y, w, h, range(f, 0, 1)),
+                 "glCopyTexImage2D(%s, %d, %s, %d, %d, %d, %d, b)", E(target), level, E(ifmt), x, y,
+                 w, h);
+            break;
+        case 2:
+            CALL(f, glCopyTexSubImage1D(GL_TEXTURE_1D, level, xo, x, y, w),
+                 "glCopyTexSubImage1D(GL_TEXTURE_1D, %d, %d, %d, %d, %d)", level, xo, x, y, w);
+            break;
+        default:
+            CALL(f, glCopyTexSubImage2D(GL_TEXTURE_2D, level, xo, yo, x, y, w, h),
+                 "glCopyTexSubImage2D(GL_TEXTURE_2D, %d, %d, %d, %d, %d, %d, %d)", level, xo, yo,
+                 x, y, w, h);
+            break;
+        }
+        break;
+    }
+    case 7: case 8: {
+        GLenum pn = chance(f, 90) ? PICK(f, tex_param_names) : PICK_ENUM(f, tex_param_names);
+        GLenum tg = chance(f, 90) ? t2 : PICK_ENUM(f, tex_targets);
+        if (chance(f, 70)) {
+            ip[0] = (GLint)PICK(f, tex_param_values);
+            p[0] = (GLfloat)ip[0];
+        }
+        switch (below(f, 6)) {
+        case 0: CALL(f, glTexParameteri(tg, pn, ip[0]), "glTexParameteri(%s, %s, %d)", E(tg), E(pn), ip[0]); break;
+        case 1: CALL(f, glTexParameterf(tg, pn, p[0]), "glTexParameterf(%s, %s, %s)", E(tg), E(pn), F(p[0])); break;
+        case 2:
+            CALL(f, glTexParameterfv(tg, pn, p), "glTexParameterfv(%s, %s, (const GLfloat[]){%s, %s, %s, %s})",
+                 E(tg), E(pn), F(p[0]), F(p[1]), F(p[2]), F(p[3]));
+            break;
+        case 3:
+            CALL(f, glTexParameteriv(tg, pn, ip), "glTexParameteriv(%s, %s, (const GLint[]){%d, %d, %d, %d})",
+                 E(tg), E(pn), ip[0], ip[1], ip[2], ip[3]);
+            break;
+        case 4: CALL(f, glGetTexParameterfv(tg, pn, p), "glGetTexParameterfv(%s, %s, p)", E(tg), E(pn)); break;
+        default: CALL(f, glGetTexParameteriv(tg, pn, ip), "glGetTexParameteriv(%s, %s, ip)", E(tg), E(pn)); break;
+        }
+        break;
+    }
+    case 9: {
+        GLenum pn = chance(f, 90) ? PICK(f, tex_level_pnames) : PICK_ENUM(f, tex_level_pnames);
+        if (chance(f, 50))
+            CALL(f, glGetTexLevelParameteriv(target, level, pn, ip),
+                 "glGetTexLevelParameteriv(%s, %d, %s, ip)", E(target), level, E(pn));
+        else
+            CALL(f, glGetTexLevelParameterfv(target, level, pn, p),
+                 "glGetTexLevelParameterfv(%s, %d, %s, p)", E(target), level, E(pn));
+        break;
+    }
+    case 10: {
+        /* glGetTexImage into a buffer of the size the pack store and the level need. */
+        GLenum format = chance(f, 90) ? PICK(f, read_formats) : PICK_ENUM(f, read_formats);
+        GLenum type = chance(f, 90) ? PICK(f, read_types) : PICK_ENUM(f, read_types);
+        GLenum tg = chance(f, 95) ? t2 : PICK_ENUM(f, tex_targets);
+        GLint w = 0, h = 0, pack[4] = {-1, -1, -1, -1};
+        glGetTexLevelParameteriv(tg, level, GL_TEXTURE_WIDTH, &w);
+        glGetTexLevelParameteriv(tg, level, GL_TEXTURE_HEIGHT, &h);
+        glGetIntegerv(GL_PACK_ROW_LENGTH, &pack[0]);
+        glGetIntegerv(GL_PACK_SKIP_PIXELS, &pack[1]);
+        glGetIntegerv(GL_PACK_SKIP_ROWS, &pack[2]);
+        glGetIntegerv(GL_PACK_ALIGNMENT, &pack[3]);
+        bool known = pack[0] >= 0 && pack[1] >= 0 && pack[2] >= 0 && pack[3] >= 1;
+        glGetError();
+        uint64_t size = known ? read_size(format, type, w, h, pack) : UINT64_MAX;
+        if (size == UINT64_MAX || size > (8u << 20))
+            break; /* would need more memory than the test gives it */
+        if (size == 0)
+            size = 1;
+        uint8_t *out = alloc_guarded((size_t)size);
+        CALL(f, glGetTexImage(tg, level, format, type, out), "glGetTexImage(%s, %d, %s, %s, out)",
+             E(tg), level, E(format), E(type));
+        check_guard(f, out, (size_t)size, "glGetTexImage destination");
+        free(out);
+        break;
+    }
+    case 11: case 12: {
+        GLenum tg = chance(f, 50) ? GL_TEXTURE_ENV : GL_TEXTURE_FILTER_CONTROL;
+        if (chance(f, 5))
+            tg = PICK_ENUM(f, tex_env_names);
+        GLenum pn = chance(f, 90) ? PICK(f, tex_env_names) : PICK_ENUM(f, tex_env_names);
+        if (chance(f, 70)) {
+            ip[0] = (GLint)PICK(f, tex_env_values);
+            p[0] = (GLfloat)ip[0];
+        }
+        switch (below(f, 6)) {
+        case 0: CALL(f, glTexEnvi(tg, pn, ip[0]), "glTexEnvi(%s, %s, %d)", E(tg), E(pn), ip[0]); break;
+        case 1: CALL(f, glTexEnvf(tg, pn, p[0]), "glTexEnvf(%s, %s, %s)", E(tg), E(pn), F(p[0])); break;
+        case 2:
+            CALL(f, glTexEnvfv(tg, pn, p), "glTexEnvfv(%s, %s, (const GLfloat[]){%s, %s, %s, %s})",
+                 E(tg), E(pn), F(p[0]), F(p[1]), F(p[2]), F(p[3]));
+            break;
+        case 3:
+            CALL(f, glTexEnviv(tg, pn, ip), "glTexEnviv(%s, %s, (const GLint[]){%d, %d, %d, %d})",
+                 E(tg), E(pn), ip[0], ip[1], ip[2], ip[3]);
+            break;
+        case 4: CALL(f, glGetTexEnvfv(tg, pn, p), "glGetTexEnvfv(%s, %s, p)", E(tg), E(pn)); break;
+        default: CALL(f, glGetTexEnviv(tg, pn, ip), "glGetTexEnviv(%s, %s, ip)", E(tg), E(pn)); break;
+        }
+        break;
+    }
+    default: {
+        GLenum coord = chance(f, 95) ? GL_S + (GLenum)below(f, 4) : (GLenum)any_int(f);
+        GLenum pn = chance(f, 90) ? PICK(f, tex_gen_names) : PICK_ENUM(f, tex_gen_names);
+        if (chance(f, 70)) {
+            ip[0] = (GLint)PICK(f, tex_gen_values);
+            p[0] = (GLfloat)ip[0];
+        }
+        GLdouble dp[4] = {p[0], p[1], p[2], p[3]};
+        switch (below(f, 9)) {
+        case 0: CALL(f, glTexGeni(coord, pn, ip[0]), "glTexGeni(%s, %s, %d)", E(coord), E(pn), ip[0]); break;
+        case 1: CALL(f, glTexGenf(coord, pn, p[0]), "glTexGenf(%s, %s, %s)", E(coord), E(pn), F(p[0])); break;
+        case 2: CALL(f, glTexGend(coord, pn, dp[0]), "glTexGend(%s, %s, %s)", E(coord), E(pn), F(p[0])); break;
+        case 3:
+            CALL(f, glTexGenfv(coord, pn, p), "glTexGenfv(%s, %s, (const GLfloat[]){%s, %s, %s, %s})",
+                 E(coord), E(pn), F(p[0]), F(p[1]), F(p[2]), F(p[3]));
+            break;
+        case 4:
+            CALL(f, glTexGeniv(coord, pn, ip), "glTexGeniv(%s, %s, (const GLint[]){%d, %d, %d, %d})",
+                 E(coord), E(pn), ip[0], ip[1], ip[2], ip[3]);
+            break;
+        case 5:
+            CALL(f, glTexGendv(coord, pn, dp), "glTexGendv(%s, %s, (const GLdouble[]){%s, %s, %s, %s})",
+                 E(coord), E(pn), F(p[0]), F(p[1]), F(p[2]), F(p[3]));
+            break;
+        case 6: CALL(f, glGetTexGenfv(coord, pn, p), "glGetTexGenfv(%s, %s, p)", E(coord), E(pn)); break;
+        case 7: CALL(f, glGetTexGeniv(coord, pn, ip), "glGetTexGeniv(%s, %s, ip)", E(coord), E(pn)); break;
+        default: CALL(f, glGetTexGendv(coord, pn, dp), "glGetTexGendv(%s, %s, dp)", E(coord), E(pn)); break;
+        }
+        break;
+    }
+    }
+}
+
 static void op_clear(fz *f)
 {
     static const GLbitfield masks[] = {
@@ -2412,6 +2691,319 @@ static void op_clear(fz *f)
     };
     GLbitfield m = chance(f, 90) ? PICK(f, masks) : take(f, 4);
     CALL(f, glClear(m), "glClear(0x%X)", m);
+}
+
+/* Selection and feedback (api_select.c): a selection or feedback buffer of random size and
+ * type, the render mode switched (sometimes to a bad enum), name-stack calls and ops that draw
+ * in between, then back to GL_RENDER so later draws and the sanity check reach the framebuffer.
+ * The buffers (fz_select_buf, fz_feedback_buf, before op_get) are static: the context keeps the
+ * pointer after this op returns. */
+
+static void op_select(fz *f)
+{
+    static const GLenum types[] = {GL_2D, GL_3D, GL_3D_COLOR, GL_3D_COLOR_TEXTURE,
+                                   GL_4D_COLOR_TEXTURE};
+    static const GLenum modes[] = {GL_RENDER, GL_SELECT, GL_FEEDBACK};
+    int size = chance(f, 5) ? -range(f, 1, 3) : range(f, 0, 1024);
+    if (chance(f, 40)) {
+        GLenum type = chance(f, 90) ? PICK(f, types) : PICK_ENUM(f, types);
+        CALL(f, glFeedbackBuffer(size, type, fz_feedback_buf), "glFeedbackBuffer(%d, %s, fbuf)",
+             size, E(type));
+    } else {
+        CALL(f, glSelectBuffer(size, fz_select_buf), "glSelectBuffer(%d, sbuf)", size);
+    }
+    GLenum mode = chance(f, 95) ? PICK(f, modes) : PICK_ENUM(f, modes);
+    CALL(f, glRenderMode(mode), "glRenderMode(%s)", E(mode));
+    int n = range(f, 0, 10);
+    for (int k = 0; k < n && !f->done; k++) {
+        GLuint name = chance(f, 80) ? (GLuint)range(f, 0, 9) : (GLuint)any_int(f);
+        switch (below(f, 8)) {
+        case 0: CALL(f, glInitNames(), "glInitNames()"); break;
+        case 1: CALL(f, glLoadName(name), "glLoadName(%u)", name); break;
+        case 2:
+            /* Now and then past GL_MAX_NAME_STACK_DEPTH (64). */
+            for (int r = chance(f, 5) ? 70 : 1; r > 0; r--)
+                CALL(f, glPushName(name), "glPushName(%u)", name);
+            break;
+        case 3: CALL(f, glPopName(), "glPopName()"); break;
+        case 4: {
+            GLfloat t = any_float(f);
+            CALL(f, glPassThrough(t), "glPassThrough(%s)", F(t));
+            break;
+        }
+        case 5: op_begin_end(f); break;
+        case 6: op_draw(f); break;
+        default: op_any_non_vertex(f); break;
+        }
+    }
+    /* An unfinished glBegin would make glRenderMode fail. */
+    CALL(f, glEnd(), "glEnd()");
+    CALL(f, glRenderMode(GL_RENDER), "glRenderMode(GL_RENDER)");
+}
+
+/* Per-fragment state (api_fragment.c): fog, alpha and stencil tests, blending, logic op,
+ * polygon stipple, with good and bad enums and values. The stipple pattern takes 32 rows of 4
+ * bytes rounded up to the alignment (at most 8): 256 bytes. */
+static GLubyte fz_stipple[256];
+
+static void op_fragment(fz *f)
+{
+    static const GLenum fog_pnames[] = {GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END,
+                                        GL_FOG_INDEX, GL_FOG_COLOR, GL_FOG_COORDINATE_SOURCE};
+    static const GLenum fog_values[] = {GL_LINEAR, GL_EXP, GL_EXP2, GL_FRAGMENT_DEPTH,
+                                        GL_FOG_COORDINATE};
+    static const GLenum stencil_ops[] = {GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR,
+                                         GL_INVERT, GL_INCR_WRAP, GL_DECR_WRAP};
+    static const GLenum blend_factors[] = {
+        GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR,
+        GL_ONE_MINUS_DST_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA,
+        GL_ONE_MINUS_DST_ALPHA, GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_COLOR,
+        GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA, GL_SRC_ALPHA_SATURATE};
+    static const GLenum blend_eqs[] = {GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT,
+                                       GL_MIN, GL_MAX};
+    switch (below(f, 12)) {
+    case 0: {
+        GLenum p = PICK_ENUM(f, fog_pnames);
+        float v = chance(f, 50) ? (float)PICK(f, fog_values) : any_float(f);
+        GLint iv = chance(f, 70) ? (GLint)PICK(f, fog_values) : any_int(f);
+        if (chance(f, 50))
+            CALL(f, glFogf(p, v), "glFogf(%s, %s)", E(p), F(v));
+        else
+            CALL(f, glFogi(p, iv), "glFogi(%s, %d)", E(p), iv);
+        break;
+    }
+    case 1: {
+        GLenum p = PICK_ENUM(f, fog_pnames);
+        GLfloat v[4] = {any_float(f), any_float(f), any_float(f), any_float(f)};
+        if (chance(f, 40))
+            v[0] = (float)PICK(f, fog_values);
+        CALL(f, glFogfv(p, v), "glFogfv(%s, (const GLfloat[]){%s, %s, %s, %s})", E(p), F(v[0]),
+             F(v[1]), F(v[2]), F(v[3]));
+        break;
+    }
+    case 2: {
+        GLenum p = PICK_ENUM(f, fog_pnames);
+        GLint v[4] = {any_int(f), any_int(f), any_int(f), any_int(f)};
+        if (chance(f, 40))
+            v[0] = (GLint)PICK(f, fog_values);
+        CALL(f, glFogiv(p, v), "glFogiv(%s, (const GLint[]){%d, %d, %d, %d})", E(p), v[0], v[1],
+             v[2], v[3]);
+        break;
+    }
+    case 3: {
+        GLenum e = PICK_ENUM(f, compare_funcs);
+        float r = any_float(f);
+        CALL(f, glAlphaFunc(e, r), "glAlphaFunc(%s, %s)", E(e), F(r));
+        break;
+    }
+    case 4: {
+        GLenum e = PICK_ENUM(f, compare_funcs);
+        int r = any_int(f);
+        GLuint m = chance(f, 50) ? (GLuint)below(f, 256) : take(f, 4);
+        CALL(f, glStencilFunc(e, r, m), "glStencilFunc(%s, %d, %uu)", E(e), r, m);
+        break;
+    }
+    case 5: {
+        GLenum a = PICK_ENUM(f, stencil_ops), b = PICK_ENUM(f, stencil_ops);
+        GLenum c = PICK_ENUM(f, stencil_ops);
+        CALL(f, glStencilOp(a, b, c), "glStencilOp(%s, %s, %s)", E(a), E(b), E(c));
+        break;
+    }
+    case 6: {
+        GLenum s = PICK_ENUM(f, blend_factors), d = PICK_ENUM(f, blend_factors);
+        CALL(f, glBlendFunc(s, d), "glBlendFunc(%s, %s)", E(s), E(d));
+        break;
+    }
+    case 7: {
+        GLenum a = PICK_ENUM(f, blend_factors), b = PICK_ENUM(f, blend_factors);
+        GLenum c = PICK_ENUM(f, blend_factors), d = PICK_ENUM(f, blend_factors);
+        CALL(f, glBlendFuncSeparate(a, b, c, d), "glBlendFuncSeparate(%s, %s, %s, %s)", E(a),
+             E(b), E(c), E(d));
+        break;
+    }
+    case 8: {
+        GLenum e = PICK_ENUM(f, blend_eqs);
+        CALL(f, glBlendEquation(e), "glBlendEquation(%s)", E(e));
+        break;
+    }
+    case 9: {
+        float c[4] = {any_float(f), any_float(f), any_float(f), any_float(f)};
+        CALL(f, glBlendColor(c[0], c[1], c[2], c[3]), "glBlendColor(%s, %s, %s, %s)", F(c[0]),
+             F(c[1]), F(c[2]), F(c[3]));
+        break;
+    }
+    case 10: {
+        GLenum op = chance(f, 90) ? GL_CLEAR + (GLenum)below(f, 16) : (GLenum)take(f, 2);
+        CALL(f, glLogicOp(op), "glLogicOp(0x%04X)", op);
+        break;
+    }
+    default: {
+        /* The pixel store decides how many bytes the pattern takes: row length and skips are
+         * reset, any alignment, lsb-first and byte swapping stay. */
+        bool pack = chance(f, 50);
+        GLenum base = pack ? GL_PACK_ROW_LENGTH : GL_UNPACK_ROW_LENGTH;
+        static const GLenum offs[3] = {0, GL_PACK_SKIP_ROWS - GL_PACK_ROW_LENGTH,
+                                       GL_PACK_SKIP_PIXELS - GL_PACK_ROW_LENGTH};
+        for (int k = 0; k < 3; k++)
+            CALL(f, glPixelStorei(base + offs[k], 0), "glPixelStorei(0x%04X, 0)", base + offs[k]);
+        if (!pack) {
+            for (size_t k = 0; k < sizeof fz_stipple; k++)
+                fz_stipple[k] = (GLubyte)take(f, 1);
+            CALL(f, glPolygonStipple(fz_stipple), "glPolygonStipple(stipple)");
+        } else {
+            CALL(f, glGetPolygonStipple(fz_stipple), "glGetPolygonStipple(stipple)");
+        }
+        break;
+    }
+    }
+}
+
+/* Pixel rectangles and the raster position (api_raster.c, api_pixels.c): glRasterPos and
+ * glWindowPos in every form, glDrawPixels and glBitmap from client images of exactly the size
+ * the unpack store reads (any read outside is caught), glCopyPixels, glPixelZoom,
+ * glPixelTransfer, glAccum and glClearAccum, with random and hostile arguments. */
+static const GLenum transfer_names[] = {
+    GL_RED_SCALE, GL_GREEN_SCALE, GL_BLUE_SCALE, GL_ALPHA_SCALE, GL_RED_BIAS, GL_GREEN_BIAS,
+    GL_BLUE_BIAS, GL_ALPHA_BIAS, GL_DEPTH_SCALE, GL_DEPTH_BIAS, GL_INDEX_SHIFT, GL_INDEX_OFFSET,
+    GL_MAP_COLOR, GL_MAP_STENCIL,
+};
+static const GLenum copy_types[] = {GL_COLOR, GL_DEPTH, GL_STENCIL};
+static const GLenum accum_ops[] = {GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT, GL_ADD};
+
+static void op_pixels(fz *f)
+{
+    switch (range(f, 0, 9)) {
+    case 0: {
+        float v[4] = {(float)coord(f), (float)coord(f), (float)coord(f), (float)wcoord(f)};
+        int iv[4] = {range(f, -3, 3), range(f, -3, 3), range(f, -3, 3), range(f, -1, 3)};
+        switch (range(f, 0, 5)) {
+        case 0: CALL(f, glRasterPos2f(v[0], v[1]), "glRasterPos2f(%g, %g)", v[0], v[1]); break;
+        case 1:
+            CALL(f, glRasterPos3fv(v), "glRasterPos3fv((GLfloat[]){%g, %g, %g})", v[0], v[1], v[2]);
+            break;
+        case 2:
+            CALL(f, glRasterPos4f(v[0], v[1], v[2], v[3]), "glRasterPos4f(%g, %g, %g, %g)", v[0],
+                 v[1], v[2], v[3]);
+            break;
+        case 3:
+            CALL(f, glRasterPos4iv(iv), "glRasterPos4iv((GLint[]){%d, %d, %d, %d})", iv[0], iv[1],
+                 iv[2], iv[3]);
+            break;
+        case 4:
+            CALL(f, glRasterPos3d(v[0], v[1], v[2]), "glRasterPos3d(%g, %g, %g)", v[0], v[1], v[2]);
+            break;
+        default:
+            CALL(f, glRasterPos2s((GLshort)iv[0], (GLshort)iv[1]), "glRasterPos2s(%d, %d)", iv[0],
+                 iv[1]);
+            break;
+        }
+        break;
+    }
+    case 1: {
+        float x = chance(f, 80) ? (float)range(f, -50, 150) + 0.25f : any_float(f);
+        float y = chance(f, 80) ? (float)range(f, -50, 150) + 0.75f : any_float(f);
+        float z = chance(f, 80) ? (float)range(f, -1, 2) * 0.5f : any_float(f);
+        if (chance(f, 50))
+            CALL(f, glWindowPos3f(x, y, z), "glWindowPos3f(%g, %g, %g)", x, y, z);
+        else
+            CALL(f, glWindowPos2i((GLint)range(f, -50, 150), (GLint)range(f, -50, 150)),
+                 "glWindowPos2i(...)");
+        break;
+    }
+    case 2: case 3: {
+        GLenum format = chance(f, 90) ? PICK(f, read_formats) : PICK_ENUM(f, read_formats);
+        GLenum type = chance(f, 90) ? PICK(f, read_types) : PICK_ENUM(f, read_types);
+        int w = chance(f, 85) ? range(f, 0, 40) : (chance(f, 50) ? range(f, -3, 200) : any_int(f));
+        int h = chance(f, 85) ? range(f, 0, 40) : (chance(f, 50) ? range(f, -3, 200) : any_int(f));
+        GLint unpack[4] = {-1, -1, -1, -1};
+        glGetIntegerv(GL_UNPACK_ROW_LENGTH, &unpack[0]);
+        glGetIntegerv(GL_UNPACK_SKIP_PIXELS, &unpack[1]);
+        glGetIntegerv(GL_UNPACK_SKIP_ROWS, &unpack[2]);
+        glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpack[3]);
+        bool known = unpack[0] >= 0 && unpack[1] >= 0 && unpack[2] >= 0 && unpack[3] >= 1;
+        glGetError();
+        uint64_t size = known ? read_size(format, type, w, h, unpack) : UINT64_MAX;
+        /* Unknown store or format: the call must fail; too large: draw nothing (width 0). */
+        if (size == UINT64_MAX)
+            size = 1;
+        else if (size > (4u << 20)) {
+            w = 0;
+            size = 1;
+        }
+        if (size == 0)
+            size = 1;
+        uint8_t *px = alloc_guarded((size_t)size);
+        fill(f, px, (size_t)size);
+        CALL(f, glDrawPixels(w, h, format, type, px), "glDrawPixels(%d, %d, %s, %s, px)", w, h,
+             E(format), E(type));
+        check_guard(f, px, (size_t)size, "glDrawPixels source");
+        free(px);
+        break;
+    }
+    case 4: {
+        int w = chance(f, 90) ? range(f, 0, 40) : range(f, -2, 300);
+        int h = chance(f, 90) ? range(f, 0, 40) : range(f, -2, 300);
+        GLint unpack[4] = {-1, -1, -1, -1};
+        glGetIntegerv(GL_UNPACK_ROW_LENGTH, &unpack[0]);
+        glGetIntegerv(GL_UNPACK_SKIP_PIXELS, &unpack[1]);
+        glGetIntegerv(GL_UNPACK_SKIP_ROWS, &unpack[2]);
+        glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpack[3]);
+        bool known = unpack[0] >= 0 && unpack[1] >= 0 && unpack[2] >= 0 && unpack[3] >= 1;
+        glGetError();
+        uint64_t size = known ? read_size(GL_COLOR_INDEX, GL_BITMAP, w, h, unpack) : UINT64_MAX;
+        bool null = chance(f, 15) || size == UINT64_MAX || size > (4u << 20);
+        if (null || size == 0)
+            size = 1;
+        uint8_t *px = alloc_guarded((size_t)size);
+        fill(f, px, (size_t)size);
+        float xo = (float)range(f, -4, 12), yo = (float)range(f, -4, 12);
+        float xm = chance(f, 90) ? (float)range(f, -10, 10) : any_float(f);
+        float ym = chance(f, 90) ? (float)range(f, -10, 10) : any_float(f);
+        CALL(f, glBitmap(w, h, xo, yo, xm, ym, null ? NULL : px),
+             "glBitmap(%d, %d, %g, %g, %g, %g, %s)", w, h, xo, yo, xm, ym, null ? "NULL" : "px");
+        check_guard(f, px, (size_t)size, "glBitmap source");
+        free(px);
+        break;
+    }
+    case 5: {
+        GLenum type = chance(f, 90) ? PICK(f, copy_types) : PICK_ENUM(f, copy_types);
+        int x = chance(f, 80) ? range(f, -40, 140) : any_int(f);
+        int y = chance(f, 80) ? range(f, -40, 140) : any_int(f);
+        int w = chance(f, 85) ? range(f, -1, 60) : any_int(f);
+        int h = chance(f, 85) ? range(f, -1, 60) : any_int(f);
+        CALL(f, glCopyPixels(x, y, w, h, type), "glCopyPixels(%d, %d, %d, %d, %s)", x, y, w, h,
+             E(type));
+        break;
+    }
+    case 6: {
+        float zx = chance(f, 80) ? (float)range(f, -12, 12) / 4.0f : any_float(f);
+        float zy = chance(f, 80) ? (float)range(f, -12, 12) / 4.0f : any_float(f);
+        CALL(f, glPixelZoom(zx, zy), "glPixelZoom(%g, %g)", zx, zy);
+        break;
+    }
+    case 7: {
+        GLenum pname = chance(f, 90) ? PICK(f, transfer_names) : PICK_ENUM(f, transfer_names);
+        float v = chance(f, 80) ? (float)range(f, -8, 8) / 4.0f : any_float(f);
+        if (chance(f, 50))
+            CALL(f, glPixelTransferf(pname, v), "glPixelTransferf(%s, %g)", E(pname), v);
+        else
+            CALL(f, glPixelTransferi(pname, range(f, -40, 40)), "glPixelTransferi(%s, ...)",
+                 E(pname));
+        break;
+    }
+    case 8: {
+        GLenum op = chance(f, 90) ? PICK(f, accum_ops) : PICK_ENUM(f, accum_ops);
+        float v = chance(f, 80) ? (float)range(f, -8, 8) / 4.0f : any_float(f);
+        CALL(f, glAccum(op, v), "glAccum(%s, %g)", E(op), v);
+        break;
+    }
+    default: {
+        float v[4] = {any_float(f), (float)range(f, -2, 2), 0.5f, any_float(f)};
+        CALL(f, glClearAccum(v[0], v[1], v[2], v[3]), "glClearAccum(%g, %g, %g, %g)", v[0], v[1],
+             v[2], v[3]);
+        break;
+    }
+    }
 }
 
 /* ---- The op table -------------------------------------------------------------------------------
@@ -2428,6 +3020,10 @@ static const op ops[] = {
     {8, op_enable, true}, {9, op_matrix, true}, {7, op_light, true}, {8, op_get, true},
     {5, op_pointer, true}, {7, op_draw, true}, {1, op_refill, false}, {7, op_list, false},
     {4, op_attrib, true}, {4, op_read_pixels, true}, {2, op_clear, true}, {3, op_osmesa, false},
+    {3, op_select, true}, /* api_select.c */
+    {6, op_texture, true}, /* api_texture.c */
+    {5, op_fragment, true}, /* api_fragment.c */
+    {5, op_pixels, true}, /* api_raster.c, api_pixels.c */
 };
 
 static void run_op(fz *f, bool non_vertex_only)
@@ -2684,6 +3280,13 @@ static void sanity(fz *f)
                 break;
             }
         }
+    /* Pixel transfer scale and bias apply to glReadPixels (api_pixels.c): back to identity. */
+    static const GLenum scales[4] = {GL_RED_SCALE, GL_GREEN_SCALE, GL_BLUE_SCALE, GL_ALPHA_SCALE};
+    static const GLenum biases[4] = {GL_RED_BIAS, GL_GREEN_BIAS, GL_BLUE_BIAS, GL_ALPHA_BIAS};
+    for (int k = 0; k < 4; k++) {
+        MUST(f, glPixelTransferf(scales[k], 1.0f));
+        MUST(f, glPixelTransferf(biases[k], 0.0f));
+    }
     size_t n = (size_t)c->w * (size_t)c->h * 4;
     uint8_t *rb = alloc_guarded(n);
     MUST(f, glReadPixels(0, 0, c->w, c->h, GL_RGBA, GL_UNSIGNED_BYTE, rb));

@@ -51,6 +51,9 @@ foreach(src IN LISTS IMAGE_SCENE_SOURCES)
   add_executable(${name}_mesa "${src}" $<TARGET_OBJECTS:image_harness_mesa>)
   set_target_properties(${name}_mesa PROPERTIES INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name}_mesa PRIVATE image_png_io "${OSMESA_LIBRARY}" ${MATH_LIBRARY})
+  # IMAGE_MESA tells a scene it is the reference build (the Phong scenes draw their reference
+  # differently: Gouraud over a refined mesh, since Mesa has no GL_PHONG_WIN).
+  target_compile_definitions(${name}_mesa PRIVATE IMAGE_MESA)
 
   add_executable(${name}_softgl "${src}" $<TARGET_OBJECTS:image_harness_softgl>)
   target_include_directories(${name}_softgl BEFORE PRIVATE "${SOFTGL_INCLUDE_DIR}")

@@ -64,7 +64,7 @@ int main(int argc, char **argv)
         return 2;
     }
 
-    OSMesaContext ctx = OSMesaCreateContextExt(format, depth, stencil, 0, NULL);
+    OSMesaContext ctx = OSMesaCreateContextExt(format, depth, stencil, s->accum_bits, NULL);
     if (!ctx) {
         fprintf(stderr, "%s: OSMesaCreateContextExt failed\n", argv[0]);
         return 2;

@@ -32,6 +32,7 @@ struct scene_desc {
      * buffers (softpipe renders them correctly). The PNG still gets alpha
      * 255 when .format has no alpha. 0 = same as .format. */
     GLenum mesa_format;
+    int accum_bits;     /* accumulation buffer bits per channel; 0 = none */
 };
 
 extern const struct scene_desc scene;

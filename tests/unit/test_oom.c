@@ -64,6 +64,51 @@ static bool workload(unsigned char *small, unsigned char *big, float (*verts)[3]
         glVertex3fv(verts[i]);
     glEnd();
     ok &= error_ok();
+    /* Texturing (api_texture.c): names, objects, images, mipmap generation, copies, and an
+     * image in a display list. */
+    {
+        GLuint tex[2] = {0, 0};
+        glGenTextures(2, tex);
+        ok &= error_ok();
+        glBindTexture(GL_TEXTURE_2D, tex[0] ? tex[0] : 5);
+        glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+        static GLubyte img[16 * 8 * 4];
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 2, 2, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        ok &= error_ok();
+        glBindTexture(GL_TEXTURE_1D, tex[1] ? tex[1] : 6);
+        glCopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 0, 0, 8, 0);
+        glCopyTexSubImage1D(GL_TEXTURE_1D, 0, 1, 0, 0, 4);
+        glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+        ok &= error_ok();
+        glNewList(list ? list + 1 : 2, GL_COMPILE);
+        glTexImage2D(GL_TEXTURE_2D, 1, GL_LUMINANCE, 8, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glPrioritizeTextures(2, tex, (const GLclampf[]){0.5f, 1.0f});
+        glEndList();
+        glCallList(list ? list + 1 : 2);
+        ok &= error_ok();
+        glPushAttrib(GL_TEXTURE_BIT);
+        bool tex_pushed = glGetError() == GL_NO_ERROR;
+        glEnable(GL_TEXTURE_2D);
+        glBegin(GL_TRIANGLES);
+        glTexCoord2f(0, 0);
+        glVertex2f(-1, -1);
+        glTexCoord2f(1, 0);
+        glVertex2f(1, -1);
+        glTexCoord2f(0, 1);
+        glVertex2f(0, 1);
+        glEnd();
+        ok &= error_ok();
+        if (tex_pushed) { /* otherwise the pop would take the GL_ALL_ATTRIB_BITS node */
+            glPopAttrib();
+            ok &= glGetError() == GL_NO_ERROR;
+        }
+        glGetTexImage(GL_TEXTURE_2D, 1, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        ok &= error_ok();
+        glDeleteTextures(2, tex);
+        ok &= error_ok();
+    }
+
     /* A push that ran out of memory pushed nothing, so its pop underflows. */
     glPopClientAttrib();
     ok &= glGetError() == (client_pushed ? GL_NO_ERROR : GL_STACK_UNDERFLOW);

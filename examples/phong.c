@@ -1,0 +1,189 @@
+/* phong.c - Gouraud against per-pixel (Phong) shading, side by side: the same coarse sphere,
+ * torus and floor, lit per vertex on the left (GL_SMOOTH) and per fragment on the right
+ * (GL_PHONG_WIN, the GL_WIN_phong_shading extension softgl implements), written to a PNG.
+ * With few vertices, Gouraud shading shows the facets and loses highlights that fall between
+ * vertices; Phong shading interpolates the normal and lights every pixel.
+ *     cc phong.c $(pkg-config --cflags --libs softgl) -lpng -lm -o phong
+ * Usage: phong [OUTPUT.png] [WIDTHxHEIGHT]   (default phong.png, 1000x500) */
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <math.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef GL_PHONG_WIN
+#define GL_PHONG_WIN 0x80EA /* GL_WIN_phong_shading */
+#endif
+
+#define PI 3.14159265358979323846
+
+/* A sphere of radius r as latitude triangle strips with per-vertex normals. */
+static void sphere(float r, int slices, int stacks)
+{
+    for (int i = 0; i < stacks; i++) {
+        double t0 = PI * i / stacks - PI / 2, t1 = PI * (i + 1) / stacks - PI / 2;
+        glBegin(GL_TRIANGLE_STRIP);
+        for (int j = 0; j <= slices; j++) {
+            double p = 2 * PI * j / slices;
+            for (int k = 1; k >= 0; k--) {
+                double t = k ? t1 : t0;
+                float x = (float)(cos(t) * sin(p)), y = (float)sin(t), z = (float)(cos(t) * cos(p));
+                glNormal3f(x, y, z);
+                glVertex3f(r * x, r * y, r * z);
+            }
+        }
+        glEnd();
+    }
+}
+
+/* A torus around the z axis: tube radius r, ring radius R. */
+static void torus(float r, float R, int sides, int rings)
+{
+    for (int i = 0; i < rings; i++) {
+        glBegin(GL_TRIANGLE_STRIP);
+        for (int j = 0; j <= sides; j++) {
+            for (int k = 0; k <= 1; k++) {
+                double u = 2 * PI * (i + k) / rings, v = 2 * PI * j / sides;
+                float nx = (float)(cos(v) * cos(u)), ny = (float)(cos(v) * sin(u));
+                float nz = (float)sin(v);
+                glNormal3f(nx, ny, nz);
+                glVertex3f((float)((R + r * cos(v)) * cos(u)), (float)((R + r * cos(v)) * sin(u)),
+                           r * nz);
+            }
+        }
+        glEnd();
+    }
+}
+
+static void material(float r, float g, float b, float spec, float shininess)
+{
+    GLfloat diffuse[4] = {r, g, b, 1}, ambient[4] = {r * 0.3f, g * 0.3f, b * 0.3f, 1};
+    GLfloat specular[4] = {spec, spec, spec, 1};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ambient);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
+}
+
+/* One half of the picture: viewport x0..x0+w, the scene shaded with model. */
+static void draw_half(int x0, int w, int h, GLenum model)
+{
+    glViewport(x0, 0, w, h);
+    glScissor(x0, 0, w, h);
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(0.12f, 0.14f, 0.2f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    double aspect = (double)w / h, n = 1.0, top = n * tan(25.0 * PI / 180.0);
+    glFrustum(-top * aspect, top * aspect, -top, top, n, 50.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0, -0.4f, -6);
+    glRotatef(20, 1, 0, 0);
+
+    /* A warm positional key light close to the floor, a cool directional fill light. */
+    GLfloat key_pos[4] = {1.5f, 1.5f, 2.5f, 1}, key_col[4] = {1.0f, 0.92f, 0.8f, 1};
+    GLfloat fill_dir[4] = {-4, 2, 1, 0}, fill_col[4] = {0.25f, 0.3f, 0.45f, 1};
+    glLightfv(GL_LIGHT0, GL_POSITION, key_pos);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, key_col);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, key_col);
+    glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.05f);
+    glLightfv(GL_LIGHT1, GL_POSITION, fill_dir);
+    glLightfv(GL_LIGHT1, GL_DIFFUSE, fill_col);
+    GLfloat global[4] = {0.1f, 0.1f, 0.1f, 1};
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, global);
+    glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHT1);
+    glShadeModel(model);
+
+    /* The floor: two triangles only. Per vertex, the light's pool on it cannot show. */
+    material(0.55f, 0.55f, 0.5f, 0.6f, 30);
+    glNormal3f(0, 1, 0);
+    glBegin(GL_TRIANGLES);
+    glVertex3f(-3, -1, 2);
+    glVertex3f(3, -1, 2);
+    glVertex3f(3, -1, -3);
+    glVertex3f(-3, -1, 2);
+    glVertex3f(3, -1, -3);
+    glVertex3f(-3, -1, -3);
+    glEnd();
+
+    glPushMatrix();
+    glTranslatef(-1.0f, 0, 0);
+    material(0.8f, 0.15f, 0.1f, 0.9f, 60);
+    sphere(0.9f, 12, 8);
+    glPopMatrix();
+
+    glPushMatrix();
+    glTranslatef(1.2f, -0.25f, 0.3f);
+    glRotatef(70, 1, 0, 0);
+    material(0.15f, 0.45f, 0.85f, 0.7f, 25);
+    torus(0.28f, 0.65f, 10, 16);
+    glPopMatrix();
+    glDisable(GL_SCISSOR_TEST);
+}
+
+static int write_png(const char *path, const unsigned char *rgba, int w, int h)
+{
+    FILE *f = fopen(path, "wb");
+    if (!f) {
+        perror(path);
+        return 1;
+    }
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!png || !info || setjmp(png_jmpbuf(png))) {
+        fprintf(stderr, "%s: cannot write PNG\n", path);
+        png_destroy_write_struct(&png, &info);
+        fclose(f);
+        return 1;
+    }
+    png_init_io(png, f);
+    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGBA,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    for (int y = h - 1; y >= 0; y--) /* OSMesa rows are bottom-up, PNG rows top-down */
+        png_write_row(png, rgba + (size_t)y * (size_t)w * 4);
+    png_write_end(png, NULL);
+    png_destroy_write_struct(&png, &info);
+    return fclose(f) == 0 ? 0 : 1;
+}
+
+int main(int argc, char **argv)
+{
+    const char *out = argc > 1 ? argv[1] : "phong.png";
+    int w = 1000, h = 500;
+    if (argc > 2 && (sscanf(argv[2], "%dx%d", &w, &h) != 2 || w < 2 || h < 1 || w > 8192 ||
+                     h > 8192)) {
+        fprintf(stderr, "usage: %s [OUTPUT.png] [WIDTHxHEIGHT]\n", argv[0]);
+        return 2;
+    }
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    unsigned char *buf = malloc((size_t)w * (size_t)h * 4);
+    if (!ctx || !buf || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, w, h)) {
+        fprintf(stderr, "cannot create an OSMesa context of %dx%d\n", w, h);
+        return 1;
+    }
+    const char *ext = (const char *)glGetString(GL_EXTENSIONS);
+    if (!ext || !strstr(ext, "GL_WIN_phong_shading")) {
+        fprintf(stderr, "this GL has no GL_WIN_phong_shading (%s)\n",
+                (const char *)glGetString(GL_RENDERER));
+        return 1;
+    }
+    draw_half(0, w / 2, h, GL_SMOOTH);
+    draw_half(w / 2, w - w / 2, h, GL_PHONG_WIN);
+    glFinish();
+    int rc = write_png(out, buf, w, h);
+    if (rc == 0)
+        printf("wrote %s (%dx%d): Gouraud left, Phong right\n", out, w, h);
+    OSMesaDestroyContext(ctx);
+    free(buf);
+    return rc;
+}

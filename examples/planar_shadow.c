@@ -1,0 +1,208 @@
+/* planar_shadow.c - softgl example: projected planar shadows through the stencil buffer. A lit
+ * sphere and torus stand on a checkered floor; their shadows are the same geometry flattened
+ * onto the floor by the shadow matrix of the point light and blended in translucent black. The
+ * floor writes stencil 1 and each shadow fragment needs stencil 1 and increments it, so
+ * overlapping shadow triangles darken a floor pixel only once and no shadow falls off the floor.
+ * Only OpenGL 1.x and OSMesa, so the same source builds against Mesa's OSMesa too:
+ *     cc planar_shadow.c $(pkg-config --cflags --libs softgl) -lpng -lm -o planar_shadow
+ * Usage: planar_shadow [OUTPUT.png] [WIDTHxHEIGHT]   (default planar_shadow.png, 800x600) */
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+#include <math.h>
+#include <png.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#define PI 3.14159265358979323846
+
+/* A sphere of radius r as latitude quad strips with per-vertex normals. */
+static void sphere(float r, int slices, int stacks)
+{
+    for (int i = 0; i < stacks; i++) {
+        double t0 = PI * i / stacks - PI / 2, t1 = PI * (i + 1) / stacks - PI / 2;
+        glBegin(GL_QUAD_STRIP);
+        for (int j = 0; j <= slices; j++) {
+            double p = 2 * PI * j / slices;
+            for (int k = 1; k >= 0; k--) {
+                double t = k ? t1 : t0;
+                float x = (float)(cos(t) * cos(p)), y = (float)sin(t), z = (float)(cos(t) * sin(p));
+                glNormal3f(x, y, z);
+                glVertex3f(r * x, r * y, r * z);
+            }
+        }
+        glEnd();
+    }
+}
+
+/* A torus around the z axis: tube radius r, ring radius R. */
+static void torus(float r, float R, int sides, int rings)
+{
+    for (int i = 0; i < rings; i++) {
+        glBegin(GL_QUAD_STRIP);
+        for (int j = 0; j <= sides; j++) {
+            for (int k = 0; k <= 1; k++) {
+                double u = 2 * PI * (i + k) / rings, v = 2 * PI * j / sides;
+                float nx = (float)(cos(v) * cos(u)), ny = (float)(cos(v) * sin(u)), nz = (float)sin(v);
+                glNormal3f(nx, ny, nz);
+                glVertex3f((float)((R + r * cos(v)) * cos(u)), (float)((R + r * cos(v)) * sin(u)),
+                           r * nz);
+            }
+        }
+        glEnd();
+    }
+}
+
+static void material(float r, float g, float b, float spec, float shininess)
+{
+    GLfloat diffuse[4] = {r, g, b, 1}, ambient[4] = {r * 0.3f, g * 0.3f, b * 0.3f, 1};
+    GLfloat specular[4] = {spec, spec, spec, 1};
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ambient);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
+}
+
+/* Projection from the point light l (w = 1) onto the plane p (p . x = 0), column-major:
+ * M = (p . l) I - l p^T (every point goes to where the ray from the light through it meets the
+ * plane). */
+static void shadow_matrix(const GLfloat p[4], const GLfloat l[4], GLfloat m[16])
+{
+    GLfloat d = p[0] * l[0] + p[1] * l[1] + p[2] * l[2] + p[3] * l[3];
+    for (int c = 0; c < 4; c++)
+        for (int r = 0; r < 4; r++)
+            m[c * 4 + r] = (r == c ? d : 0.0f) - l[r] * p[c];
+}
+
+static void objects(int lit)
+{
+    glPushMatrix();
+    glTranslatef(-0.9f, 1.0f, 0.2f);
+    if (lit)
+        material(0.8f, 0.15f, 0.1f, 0.9f, 60);
+    sphere(0.8f, 48, 32);
+    glPopMatrix();
+    glPushMatrix();
+    glTranslatef(1.2f, 0.9f, -0.2f);
+    glRotatef(65, 1, 0, 0);
+    glRotatef(20, 0, 1, 0);
+    if (lit)
+        material(0.15f, 0.45f, 0.85f, 0.7f, 25);
+    torus(0.22f, 0.6f, 32, 64);
+    glPopMatrix();
+}
+
+static void draw_scene(int w, int h)
+{
+    static const GLfloat light[4] = {-2.0f, 5.0f, 3.0f, 1}, floor_plane[4] = {0, 1, 0, 0};
+    static const GLfloat white[4] = {1, 1, 1, 1}, global[4] = {0.15f, 0.15f, 0.15f, 1};
+    glViewport(0, 0, w, h);
+    glClearColor(0.12f, 0.14f, 0.2f, 1);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    double aspect = (double)w / h, n = 1.0, top = n * tan(25.0 * PI / 180.0);
+    glFrustum(-top * aspect, top * aspect, -top, top, n, 50.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0, -0.8f, -7);
+    glRotatef(28, 1, 0, 0);
+    glLightfv(GL_LIGHT0, GL_POSITION, light);
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+    glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, global);
+    glEnable(GL_LIGHT0);
+
+    /* The floor, unlit, writing stencil 1. */
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glBegin(GL_QUADS);
+    for (int i = -6; i < 6; i++)
+        for (int j = -6; j < 6; j++) {
+            if ((i + j) & 1)
+                glColor3f(0.85f, 0.85f, 0.8f);
+            else
+                glColor3f(0.3f, 0.5f, 0.38f);
+            float x0 = (float)i * 0.5f, z0 = (float)j * 0.5f;
+            glVertex3f(x0, 0, z0);
+            glVertex3f(x0, 0, z0 + 0.5f);
+            glVertex3f(x0 + 0.5f, 0, z0 + 0.5f);
+            glVertex3f(x0 + 0.5f, 0, z0);
+        }
+    glEnd();
+
+    /* The shadows: flattened, blended once per floor pixel. They lie in the floor's plane, so
+     * the depth test is off while they are drawn. */
+    GLfloat m[16];
+    shadow_matrix(floor_plane, light, m);
+    glStencilFunc(GL_EQUAL, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glColor4f(0, 0, 0, 0.5f);
+    glPushMatrix();
+    glMultMatrixf(m);
+    objects(0);
+    glPopMatrix();
+    glDisable(GL_BLEND);
+    glDisable(GL_STENCIL_TEST);
+    glEnable(GL_DEPTH_TEST);
+
+    /* The objects, lit. */
+    glEnable(GL_LIGHTING);
+    objects(1);
+    glFinish();
+}
+
+static int write_png(const char *path, const unsigned char *rgba, int w, int h)
+{
+    FILE *f = fopen(path, "wb");
+    if (!f) {
+        perror(path);
+        return 1;
+    }
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!png || !info || setjmp(png_jmpbuf(png))) {
+        fprintf(stderr, "%s: cannot write PNG\n", path);
+        png_destroy_write_struct(&png, &info);
+        fclose(f);
+        return 1;
+    }
+    png_init_io(png, f);
+    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGBA,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    for (int y = h - 1; y >= 0; y--) /* OSMesa rows are bottom-up, PNG rows top-down */
+        png_write_row(png, rgba + (size_t)y * (size_t)w * 4);
+    png_write_end(png, NULL);
+    png_destroy_write_struct(&png, &info);
+    return fclose(f) == 0 ? 0 : 1;
+}
+
+int main(int argc, char **argv)
+{
+    const char *out = argc > 1 ? argv[1] : "planar_shadow.png";
+    int w = 800, h = 600;
+    if (argc > 2 && (sscanf(argv[2], "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 8192 ||
+                     h > 8192)) {
+        fprintf(stderr, "usage: %s [OUTPUT.png] [WIDTHxHEIGHT]\n", argv[0]);
+        return 2;
+    }
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    unsigned char *buf = malloc((size_t)w * (size_t)h * 4);
+    if (!ctx || !buf || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, w, h)) {
+        fprintf(stderr, "cannot create an OSMesa context of %dx%d\n", w, h);
+        return 1;
+    }
+    draw_scene(w, h);
+    int rc = write_png(out, buf, w, h);
+    if (rc == 0)
+        printf("wrote %s (%dx%d) with %s\n", out, w, h, (const char *)glGetString(GL_RENDERER));
+    OSMesaDestroyContext(ctx);
+    free(buf);
+    return rc;
+}

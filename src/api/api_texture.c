@@ -1,0 +1,1306 @@
+/* api_texture.c - the texture entry points: objects, images (glTexImage, glTexSubImage,
+ * glCopyTex*), glGetTexImage, parameters, level queries, environment and texgen state. Each
+ * checks its arguments in the order Mesa does, raises the spec's error, and forwards to
+ * texture.c. */
+#define GL_GLEXT_PROTOTYPES
+#include "../alloc.h"
+#include "../context.h"
+#include "../dlist.h"
+#include "../matrix.h"
+#include "../pixel.h"
+#include "../raster.h"
+
+#include <math.h>
+#include <string.h>
+
+#define PRELUDE(ctx)                                                                              \
+    SGL_GET_CONTEXT(ctx);                                                                         \
+    SGL_CHECK_OUTSIDE_BEGIN_END(ctx)
+
+#define TEX_DIRTY (SGL_DIRTY_TEXTURE | SGL_DIRTY_RASTER)
+
+/* ---- Targets and levels --------------------------------------------------------------------- */
+
+/* Target of glTexImage: SGL_TEX_1D/2D of dims dimensions, *proxy for the GL_PROXY_ one; -1 for
+ * anything else. */
+static int image_target(GLenum target, int dims, bool *proxy)
+{
+    *proxy = target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D;
+    if (dims == 1 && (target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D))
+        return SGL_TEX_1D;
+    if (dims == 2 && (target == GL_TEXTURE_2D || target == GL_PROXY_TEXTURE_2D))
+        return SGL_TEX_2D;
+    return -1;
+}
+
+static bool level_ok(GLint level)
+{
+    return level >= 0 && level < SGL_MAX_TEXTURE_LEVELS;
+}
+
+static sgl_texture_object *bound(sgl_context *ctx, int target)
+{
+    return ctx->tex.unit[ctx->active_texture].bound[target];
+}
+
+static bool is_depth_format(GLenum f)
+{
+    return f == GL_DEPTH_COMPONENT;
+}
+
+/* Formats a texture image may come in (spec 3.8.1: not COLOR_INDEX here, as colour-index
+ * images are not supported, nor STENCIL_INDEX). */
+static bool texture_format(GLenum f)
+{
+    switch (f) {
+    case GL_RGBA: case GL_RGB: case GL_BGRA: case GL_BGR: case GL_LUMINANCE:
+    case GL_LUMINANCE_ALPHA: case GL_ALPHA: case GL_RED: case GL_GREEN: case GL_BLUE:
+    case GL_DEPTH_COMPONENT:
+        return true;
+    default:
+        return false;
+    }
+}
+
+static GLenum format_type_error(GLenum format, GLenum type)
+{
+    GLenum e = sgl_unpack_check(format, type);
+    if (e != GL_NO_ERROR)
+        return e;
+    /* A stencil image matches no texture internal format: GL_INVALID_OPERATION, as Mesa. */
+    if (format == GL_STENCIL_INDEX)
+        return GL_INVALID_OPERATION;
+    return texture_format(format) ? GL_NO_ERROR : GL_INVALID_ENUM;
+}
+
+/* ---- Pixel sources -------------------------------------------------------------------------- */
+
+/* Float texels of a client image through the unpack store and pixel transfer (spec 3.8.1: as
+ * glDrawPixels up to the final conversion); NULL on OOM. Depth: one float per texel. */
+static float *unpack_image(sgl_context *ctx, int w, int h, GLenum format, GLenum type,
+                           const GLvoid *pixels)
+{
+    bool depth = is_depth_format(format);
+    size_t n = (size_t)w * (size_t)h;
+    float *buf = sgl_malloc((n ? n : 1) * (depth ? 1 : 4) * sizeof *buf);
+    if (!buf)
+        return NULL;
+    if (depth) {
+        sgl_unpack_depth(&ctx->unpack, w, h, type, pixels, buf);
+        sgl_pixel_transfer_depth(ctx, buf, n);
+    } else {
+        sgl_unpack_rgba(&ctx->unpack, w, h, format, type, pixels, buf);
+        if (sgl_pixel_transfer_rgba_active(ctx))
+            sgl_pixel_transfer_rgba(ctx, buf, n);
+    }
+    return buf;
+}
+
+/* The same from the framebuffer (glCopyTex*: as glCopyPixels, spec 3.8.2). */
+static float *read_framebuffer(sgl_context *ctx, int x, int y, int w, int h, bool depth)
+{
+    size_t n = (size_t)w * (size_t)h;
+    float *buf = sgl_malloc((n ? n : 1) * (depth ? 1 : 4) * sizeof *buf);
+    if (!buf)
+        return NULL;
+    if (depth) {
+        sgl_fb_read_depth(ctx, x, y, w, h, buf);
+        sgl_pixel_transfer_depth(ctx, buf, n);
+    } else {
+        sgl_fb_read_rgba(ctx, x, y, w, h, buf);
+        if (sgl_pixel_transfer_rgba_active(ctx))
+            sgl_pixel_transfer_rgba(ctx, buf, n);
+    }
+    return buf;
+}
+
+/* A 1D image of W texels (border included) in the 2D layout texture.h describes: 1 + 2 border
+ * rows, the image in the middle one, the others zero. Takes ownership of src; NULL on OOM. */
+static float *layout_1d(float *src, int W, int border, int comps)
+{
+    if (!border || !src)
+        return src;
+    size_t row = (size_t)W * (size_t)comps;
+    float *out = sgl_calloc(3 * row, sizeof *out);
+    if (out)
+        memcpy(out + row, src, row * sizeof *out);
+    sgl_free(src);
+    return out;
+}
+
+/* ---- Image definition ----------------------------------------------------------------------- */
+
+/* After an image of obj changed: GL_GENERATE_MIPMAP (spec 3.8.8: when the base level's image
+ * changes), completeness, dirty bits. False on OOM (reported by the caller). */
+static bool image_changed(sgl_context *ctx, sgl_texture_object *obj, GLint level)
+{
+    bool ok = true;
+    if (obj->generate_mipmap && level == obj->base_level)
+        ok = sgl_tex_generate_mipmap(obj);
+    sgl_tex_object_validate(obj);
+    ctx->dirty |= TEX_DIRTY;
+    return ok;
+}
+
+/* Common checks of glTexImage and glCopyTexImage after the target: level, border, internal
+ * format, size. *size_bad says a size error, which for a proxy is not an error. */
+static GLenum define_checks(GLint level, GLint internalformat, GLsizei W, GLsizei H, GLint border,
+                            int dims, sgl_tex_format *f, bool *size_bad)
+{
+    *size_bad = false;
+    if (!level_ok(level))
+        return GL_INVALID_VALUE;
+    if (border != 0 && border != 1)
+        return GL_INVALID_VALUE;
+    if (W < 0 || (dims == 2 && H < 0))
+        return GL_INVALID_VALUE;
+    if (!sgl_tex_format_lookup((GLenum)internalformat, f))
+        return GL_INVALID_VALUE; /* spec 3.8.1, as Mesa */
+    /* Sizes include the border (spec 3.8.1); the image proper may be any size up to the
+     * maximum (GL 2.0 non-power-of-two rule, which Mesa applies). */
+    /* Level l holds at most GL_MAX_TEXTURE_SIZE / 2^l texels a side (spec 3.8.1; Mesa's
+     * limit too). */
+    int w = W - 2 * border, h = dims == 2 ? H - 2 * border : 1;
+    int lim = SGL_MAX_TEXTURE_SIZE >> level;
+    if (w < 0 || h < 0 || w > lim || h > lim)
+        *size_bad = true;
+    return GL_NO_ERROR;
+}
+
+/* Set level fields of a proxy (spec 3.8.1: all zero when the image would not fit). */
+static void proxy_set(sgl_context *ctx, int target, GLint level, GLenum internalformat,
+                      const sgl_tex_format *f, int w, int h, int border, bool fits)
+{
+    sgl_tex_image *p = &ctx->tex.proxy[target][level];
+    memset(p, 0, sizeof *p);
+    if (!fits)
+        return;
+    p->width = w;
+    p->height = h;
+    p->border = border;
+    p->internal_format = internalformat;
+    p->base_format = f->base;
+}
+
+/* glTexImage1D/2D after their target check. H is 1 for 1D. */
+static void tex_image(sgl_context *ctx, int dims, int target, bool proxy, GLint level,
+                      GLint internalformat, GLsizei W, GLsizei H, GLint border, GLenum format,
+                      GLenum type, const GLvoid *pixels)
+{
+    sgl_tex_format f;
+    bool size_bad;
+    GLenum e = define_checks(level, internalformat, W, H, border, dims, &f, &size_bad);
+    if (e == GL_NO_ERROR)
+        e = format_type_error(format, type);
+    if (e == GL_NO_ERROR && size_bad && !proxy)
+        e = GL_INVALID_VALUE;
+    if (e == GL_NO_ERROR && is_depth_format(format) != (f.base == GL_DEPTH_COMPONENT))
+        e = GL_INVALID_OPERATION;
+    if (e != GL_NO_ERROR) {
+        sgl_error(ctx, e);
+        return;
+    }
+    int w = W - 2 * border, h = dims == 2 ? H - 2 * border : 1;
+    if (proxy) {
+        proxy_set(ctx, target, level, (GLenum)internalformat, &f, w, h, border, !size_bad);
+        return;
+    }
+    float *src = NULL;
+    if (pixels) {
+        int comps = is_depth_format(format) ? 1 : 4;
+        src = unpack_image(ctx, W, dims == 2 ? H : 1, format, type, pixels);
+        if (src && dims == 1)
+            src = layout_1d(src, W, border, comps);
+        if (!src) {
+            sgl_error(ctx, GL_OUT_OF_MEMORY);
+            return;
+        }
+    }
+    sgl_texture_object *obj = bound(ctx, target);
+    bool ok = sgl_tex_image_define(&obj->level[level], (GLenum)internalformat, w, h, border, src);
+    sgl_free(src);
+    if (!ok || !image_changed(ctx, obj, level))
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+}
+
+/* Checks shared by glTexSubImage and glCopyTexSubImage once the target is known: the level
+ * exists and the rectangle lies within it (border included). */
+static GLenum sub_checks(sgl_context *ctx, int target, GLint level, GLint x, GLint y, GLsizei w,
+                         GLsizei h, sgl_tex_image **img)
+{
+    if (!level_ok(level))
+        return GL_INVALID_VALUE;
+    if (w < 0 || h < 0)
+        return GL_INVALID_VALUE;
+    sgl_tex_image *im = &bound(ctx, target)->level[level];
+    if (im->width == 0 && im->internal_format == 0)
+        return GL_INVALID_OPERATION; /* no image was ever specified */
+    int b = im->border;
+    int rows = target == SGL_TEX_1D ? 1 : im->height;
+    int yb = target == SGL_TEX_1D ? 0 : b;
+    if (x < -b || y < -yb || (int64_t)x + w > (int64_t)im->width + b ||
+        (int64_t)y + h > (int64_t)rows + yb)
+        return GL_INVALID_VALUE;
+    *img = im;
+    return GL_NO_ERROR;
+}
+
+static void tex_sub_image(sgl_context *ctx, int target, GLint level, GLint x, GLint y, GLsizei w,
+                          GLsizei h, GLenum format, GLenum type, const GLvoid *pixels)
+{
+    sgl_tex_image *img = NULL;
+    GLenum e = GL_NO_ERROR;
+    if (!level_ok(level) || w < 0 || h < 0)
+        e = GL_INVALID_VALUE;
+    if (e == GL_NO_ERROR)
+        e = format_type_error(format, type);
+    if (e == GL_NO_ERROR)
+        e = sub_checks(ctx, target, level, x, y, w, h, &img);
+    if (e == GL_NO_ERROR && is_depth_format(format) != (img->base_format == GL_DEPTH_COMPONENT))
+        e = GL_INVALID_OPERATION;
+    if (e != GL_NO_ERROR) {
+        sgl_error(ctx, e);
+        return;
+    }
+    if (w == 0 || h == 0 || !pixels || img->width == 0)
+        return;
+    float *src = unpack_image(ctx, w, h, format, type, pixels);
+    if (!src) {
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    sgl_tex_image_sub(img, x, y, w, h, src);
+    sgl_free(src);
+    if (!image_changed(ctx, bound(ctx, target), level))
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+}
+
+static void copy_tex_image(sgl_context *ctx, int dims, GLenum target_enum, GLint level,
+                           GLenum internalformat, GLint x, GLint y, GLsizei W, GLsizei H,
+                           GLint border)
+{
+    bool proxy;
+    int target = image_target(target_enum, dims, &proxy);
+    if (target < 0 || proxy) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    sgl_tex_format f;
+    bool size_bad;
+    /* Spec 3.8.2: the internal formats 1, 2, 3 and 4 are not accepted by glCopyTexImage; Mesa
+     * raises GL_INVALID_ENUM for them and for any other unknown internal format. */
+    if ((internalformat >= 1 && internalformat <= 4) ||
+        !sgl_tex_format_lookup(internalformat, &f)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    GLenum e = define_checks(level, (GLint)internalformat, W, H, border, dims, &f, &size_bad);
+    if (e == GL_NO_ERROR && size_bad)
+        e = GL_INVALID_VALUE;
+    /* A depth texture needs a depth buffer to copy from. */
+    if (e == GL_NO_ERROR && f.base == GL_DEPTH_COMPONENT && ctx->fb.depth_bits == 0)
+        e = GL_INVALID_OPERATION;
+    if (e != GL_NO_ERROR) {
+        sgl_error(ctx, e);
+        return;
+    }
+    bool depth = f.base == GL_DEPTH_COMPONENT;
+    int rows = dims == 2 ? H : 1;
+    /* The border is read with the image: the rectangle (x, y, W, H) includes it. */
+    float *src = read_framebuffer(ctx, x, y, W, rows, depth);
+    if (src && dims == 1)
+        src = layout_1d(src, W, border, depth ? 1 : 4);
+    if (!src) {
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    sgl_texture_object *obj = bound(ctx, target);
+    int w = W - 2 * border, h = dims == 2 ? H - 2 * border : 1;
+    bool ok = sgl_tex_image_define(&obj->level[level], internalformat, w, h, border, src);
+    sgl_free(src);
+    if (!ok || !image_changed(ctx, obj, level))
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+}
+
+static void copy_tex_sub_image(sgl_context *ctx, int dims, GLenum target_enum, GLint level,
+                               GLint xoff, GLint yoff, GLint x, GLint y, GLsizei w, GLsizei h)
+{
+    bool proxy;
+    int target = image_target(target_enum, dims, &proxy);
+    if (target < 0 || proxy) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    sgl_tex_image *img = NULL;
+    GLenum e = sub_checks(ctx, target, level, xoff, yoff, w, h, &img);
+    if (e == GL_NO_ERROR && img->base_format == GL_DEPTH_COMPONENT && ctx->fb.depth_bits == 0)
+        e = GL_INVALID_OPERATION;
+    if (e != GL_NO_ERROR) {
+        sgl_error(ctx, e);
+        return;
+    }
+    /* Window pixels outside the framebuffer are undefined (spec 3.8.2); like Mesa, the source
+     * rectangle is clipped to the framebuffer and the texels it would have written are left as
+     * they were. */
+    int cx0 = x < 0 ? 0 : x, cy0 = y < 0 ? 0 : y;
+    int64_t cx1 = (int64_t)x + w, cy1 = (int64_t)y + h;
+    if (cx1 > ctx->fb.width)
+        cx1 = ctx->fb.width;
+    if (cy1 > ctx->fb.height)
+        cy1 = ctx->fb.height;
+    if (cx1 <= cx0 || cy1 <= cy0 || img->width == 0)
+        return;
+    xoff += cx0 - x;
+    yoff += cy0 - y;
+    x = cx0;
+    y = cy0;
+    w = (GLsizei)(cx1 - cx0);
+    h = (GLsizei)(cy1 - cy0);
+    float *src = read_framebuffer(ctx, x, y, w, h, img->base_format == GL_DEPTH_COMPONENT);
+    if (!src) {
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    sgl_tex_image_sub(img, xoff, yoff, w, h, src);
+    sgl_free(src);
+    if (!image_changed(ctx, bound(ctx, target), level))
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+}
+
+/* ---- Objects -------------------------------------------------------------------------------- */
+
+void GLAPIENTRY glGenTextures(GLsizei n, GLuint *textures)
+{
+    PRELUDE(ctx);
+    if (n < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!textures)
+        return;
+    if (!sgl_tex_gen(ctx, n, textures))
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+}
+
+void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint *textures)
+{
+    PRELUDE(ctx);
+    if (n < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (textures)
+        sgl_tex_delete(ctx, n, textures);
+}
+
+void GLAPIENTRY glBindTexture(GLenum target, GLuint texture)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, BindTexture, target, texture);
+    int t = sgl_tex_target_index(target);
+    if (t < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    GLenum e = sgl_tex_bind(ctx, t, texture);
+    if (e != GL_NO_ERROR)
+        sgl_error(ctx, e);
+}
+
+GLboolean GLAPIENTRY glIsTexture(GLuint texture)
+{
+    SGL_GET_CONTEXT_RET(ctx, GL_FALSE);
+    if (SGL_INSIDE_BEGIN_END(ctx)) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return GL_FALSE;
+    }
+    return sgl_tex_is(ctx, texture) ? GL_TRUE : GL_FALSE;
+}
+
+GLboolean GLAPIENTRY glAreTexturesResident(GLsizei n, const GLuint *textures,
+                                           GLboolean *residences)
+{
+    SGL_GET_CONTEXT_RET(ctx, GL_FALSE);
+    if (SGL_INSIDE_BEGIN_END(ctx)) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return GL_FALSE;
+    }
+    if (n < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return GL_FALSE;
+    }
+    /* Every texture lives in memory the renderer samples directly: all resident, and then
+     * residences is left untouched (spec 3.8.14). Zero or a non-texture name is an error. */
+    for (GLsizei i = 0; textures && i < n; i++) {
+        if (!sgl_tex_is(ctx, textures[i])) {
+            sgl_error(ctx, GL_INVALID_VALUE);
+            return GL_FALSE;
+        }
+    }
+    (void)residences;
+    return GL_TRUE;
+}
+
+static float clamp01(float x)
+{
+    return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; /* NaN -> 0 */
+}
+
+void GLAPIENTRY glPrioritizeTextures(GLsizei n, const GLuint *textures,
+                                     const GLclampf *priorities)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, PrioritizeTextures, n, textures, priorities);
+    if (n < 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    /* Names of no texture (and 0) are ignored (spec 3.8.14). */
+    for (GLsizei i = 0; textures && priorities && i < n; i++) {
+        sgl_texture_object *o = sgl_tex_lookup(ctx, textures[i]);
+        if (o)
+            o->priority = clamp01(priorities[i]);
+    }
+}
+
+/* ---- Images --------------------------------------------------------------------------------- */
+
+void GLAPIENTRY glTexImage1D(GLenum target, GLint level, GLint internalformat, GLsizei width,
+                             GLint border, GLenum format, GLenum type, const GLvoid *pixels)
+{
+    PRELUDE(ctx);
+    bool proxy;
+    int t = image_target(target, 1, &proxy);
+    /* Spec 5.4: a proxy image is not compiled, it is executed at once. */
+    if (!proxy)
+        SGL_SAVE(ctx, TexImage1D, target, level, internalformat, width, border, format, type,
+                 pixels);
+    if (t < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    tex_image(ctx, 1, t, proxy, level, internalformat, width, 1, border, format, type, pixels);
+}
+
+void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalformat, GLsizei width,
+                             GLsizei height, GLint border, GLenum format, GLenum type,
+                             const GLvoid *pixels)
+{
+    PRELUDE(ctx);
+    bool proxy;
+    int t = image_target(target, 2, &proxy);
+    if (!proxy)
+        SGL_SAVE(ctx, TexImage2D, target, level, internalformat, width, height, border, format,
+                 type, pixels);
+    if (t < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    tex_image(ctx, 2, t, proxy, level, internalformat, width, height, border, format, type,
+              pixels);
+}
+
+void GLAPIENTRY glTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLsizei width,
+                                GLenum format, GLenum type, const GLvoid *pixels)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexSubImage1D, target, level, xoffset, width, format, type, pixels);
+    if (target != GL_TEXTURE_1D) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    tex_sub_image(ctx, SGL_TEX_1D, level, xoffset, 0, width, 1, format, type, pixels);
+}
+
+void GLAPIENTRY glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset,
+                                GLsizei width, GLsizei height, GLenum format, GLenum type,
+                                const GLvoid *pixels)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexSubImage2D, target, level, xoffset, yoffset, width, height, format, type,
+             pixels);
+    if (target != GL_TEXTURE_2D) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    tex_sub_image(ctx, SGL_TEX_2D, level, xoffset, yoffset, width, height, format, type, pixels);
+}
+
+void GLAPIENTRY glCopyTexImage1D(GLenum target, GLint level, GLenum internalformat, GLint x,
+                                 GLint y, GLsizei width, GLint border)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, CopyTexImage1D, target, level, internalformat, x, y, width, border);
+    copy_tex_image(ctx, 1, target, level, internalformat, x, y, width, 1, border);
+}
+
+void GLAPIENTRY glCopyTexImage2D(GLenum target, GLint level, GLenum internalformat, GLint x,
+                                 GLint y, GLsizei width, GLsizei height, GLint border)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, CopyTexImage2D, target, level, internalformat, x, y, width, height, border);
+    copy_tex_image(ctx, 2, target, level, internalformat, x, y, width, height, border);
+}
+
+void GLAPIENTRY glCopyTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLint x, GLint y,
+                                    GLsizei width)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, CopyTexSubImage1D, target, level, xoffset, x, y, width);
+    copy_tex_sub_image(ctx, 1, target, level, xoffset, 0, x, y, width, 1);
+}
+
+void GLAPIENTRY glCopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset,
+                                    GLint x, GLint y, GLsizei width, GLsizei height)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, CopyTexSubImage2D, target, level, xoffset, yoffset, x, y, width, height);
+    copy_tex_sub_image(ctx, 2, target, level, xoffset, yoffset, x, y, width, height);
+}
+
+void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type,
+                              GLvoid *pixels)
+{
+    PRELUDE(ctx);
+    int t = sgl_tex_target_index(target);
+    if (t < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (!level_ok(level)) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    GLenum e = sgl_pack_check(format, type);
+    if (e == GL_NO_ERROR && !texture_format(format))
+        e = GL_INVALID_ENUM;
+    const sgl_tex_image *img = &bound(ctx, t)->level[level];
+    if (e == GL_NO_ERROR && img->width > 0 &&
+        is_depth_format(format) != (img->base_format == GL_DEPTH_COMPONENT))
+        e = GL_INVALID_OPERATION;
+    if (e != GL_NO_ERROR) {
+        sgl_error(ctx, e);
+        return;
+    }
+    if (img->width == 0 || !pixels)
+        return; /* an undefined level returns nothing */
+    bool depth = img->base_format == GL_DEPTH_COMPONENT;
+    int W = img->width + 2 * img->border, rows = img->height + 2 * img->border;
+    size_t count = (size_t)W * (size_t)rows;
+    float *buf = sgl_malloc(count * (depth ? 1 : 4) * sizeof *buf);
+    if (!buf) {
+        sgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    sgl_tex_image_read(img, buf);
+    /* A 1D image is its middle row (texture.h layout). */
+    const float *src = buf;
+    if (t == SGL_TEX_1D) {
+        src = buf + (size_t)img->border * (size_t)W * (depth ? 1 : 4);
+        rows = 1;
+    }
+    if (depth)
+        sgl_pack_depth(&ctx->pack, W, rows, type, src, pixels);
+    else
+        sgl_pack_rgba(&ctx->pack, W, rows, format, type, src, pixels);
+    sgl_free(buf);
+}
+
+/* ---- Parameters ----------------------------------------------------------------------------- */
+
+int sgl_tex_param_count(GLenum pname)
+{
+    switch (pname) {
+    case GL_TEXTURE_BORDER_COLOR: return 4;
+    case GL_TEXTURE_MIN_FILTER: case GL_TEXTURE_MAG_FILTER: case GL_TEXTURE_WRAP_S:
+    case GL_TEXTURE_WRAP_T: case GL_TEXTURE_WRAP_R: case GL_TEXTURE_PRIORITY:
+    case GL_TEXTURE_MIN_LOD: case GL_TEXTURE_MAX_LOD: case GL_TEXTURE_BASE_LEVEL:
+    case GL_TEXTURE_MAX_LEVEL: case GL_GENERATE_MIPMAP: case GL_TEXTURE_COMPARE_MODE:
+    case GL_TEXTURE_COMPARE_FUNC: case GL_DEPTH_TEXTURE_MODE:
+        return 1;
+    default: return 0;
+    }
+}
+
+static bool wrap_ok(GLenum m)
+{
+    return m == GL_CLAMP || m == GL_CLAMP_TO_EDGE || m == GL_REPEAT || m == GL_CLAMP_TO_BORDER ||
+           m == GL_MIRRORED_REPEAT;
+}
+
+static bool compare_func_ok(GLenum f)
+{
+    return f >= GL_NEVER && f <= GL_ALWAYS;
+}
+
+/* An enum passed as a float or integer parameter (spec 2.3: converted to integer). */
+static GLenum to_enum(double v)
+{
+    return v >= 0 && v < 4294967296.0 ? (GLenum)v : 0xffffffffu;
+}
+
+/* An integer-valued parameter from a float: rounded to nearest as Mesa does (IROUND). */
+static GLint to_int(double v)
+{
+    if (!(v == v))
+        return 0;
+    if (v >= 2147483647.0)
+        return INT32_MAX;
+    if (v <= -2147483648.0)
+        return INT32_MIN;
+    return (GLint)lround(v);
+}
+
+/* glTexParameter with values already converted to double (v[0..3], integer colours already
+ * normalized); scalar: the single-value form, which only single-valued parameters take. */
+static void tex_parameter(sgl_context *ctx, GLenum target, GLenum pname, const double *v,
+                          bool scalar)
+{
+    int t = sgl_tex_target_index(target);
+    if (t < 0 || sgl_tex_param_count(pname) == 0 || (scalar && sgl_tex_param_count(pname) != 1)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    sgl_texture_object *o = bound(ctx, t);
+    sgl_texture_object before = *o;
+    GLenum e = to_enum(v[0]);
+    switch (pname) {
+    case GL_TEXTURE_MIN_FILTER:
+        if (e != GL_NEAREST && e != GL_LINEAR && e != GL_NEAREST_MIPMAP_NEAREST &&
+            e != GL_LINEAR_MIPMAP_NEAREST && e != GL_NEAREST_MIPMAP_LINEAR &&
+            e != GL_LINEAR_MIPMAP_LINEAR)
+            goto bad_enum;
+        o->min_filter = e;
+        break;
+    case GL_TEXTURE_MAG_FILTER:
+        if (e != GL_NEAREST && e != GL_LINEAR)
+            goto bad_enum;
+        o->mag_filter = e;
+        break;
+    case GL_TEXTURE_WRAP_S: case GL_TEXTURE_WRAP_T: case GL_TEXTURE_WRAP_R:
+        if (!wrap_ok(e))
+            goto bad_enum;
+        *(pname == GL_TEXTURE_WRAP_S ? &o->wrap_s : pname == GL_TEXTURE_WRAP_T ? &o->wrap_t
+                                                                                : &o->wrap_r) = e;
+        break;
+    case GL_TEXTURE_BORDER_COLOR:
+        /* Clamped to [0,1] when specified (spec 3.8.4). */
+        for (int k = 0; k < 4; k++)
+            o->border_color[k] = clamp01((float)v[k]);
+        break;
+    case GL_TEXTURE_PRIORITY: o->priority = clamp01((float)v[0]); break;
+    case GL_TEXTURE_MIN_LOD: o->min_lod = (float)v[0]; break;
+    case GL_TEXTURE_MAX_LOD: o->max_lod = (float)v[0]; break;
+    case GL_TEXTURE_BASE_LEVEL: case GL_TEXTURE_MAX_LEVEL: {
+        GLint l = to_int(v[0]);
+        if (l < 0) {
+            sgl_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+        *(pname == GL_TEXTURE_BASE_LEVEL ? &o->base_level : &o->max_level) = l;
+        break;
+    }
+    case GL_GENERATE_MIPMAP: o->generate_mipmap = v[0] != 0; break;
+    case GL_TEXTURE_COMPARE_MODE:
+        if (e != GL_NONE && e != GL_COMPARE_R_TO_TEXTURE)
+            goto bad_enum;
+        o->compare_mode = e;
+        break;
+    case GL_TEXTURE_COMPARE_FUNC:
+        if (!compare_func_ok(e))
+            goto bad_enum;
+        o->compare_func = e;
+        break;
+    case GL_DEPTH_TEXTURE_MODE:
+        if (e != GL_LUMINANCE && e != GL_INTENSITY && e != GL_ALPHA)
+            goto bad_enum;
+        o->depth_mode = e;
+        break;
+    default: goto bad_enum;
+    }
+    if (memcmp(&before, o, sizeof before) != 0) {
+        sgl_tex_object_validate(o);
+        ctx->dirty |= TEX_DIRTY;
+    }
+    return;
+bad_enum:
+    sgl_error(ctx, GL_INVALID_ENUM);
+}
+
+/* Integer colour components: the largest positive integer maps to 1.0 (spec 2.14 table 2.9). */
+static double norm_int(GLint i)
+{
+    return (2.0 * i + 1.0) / 4294967295.0;
+}
+
+void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexParameterf, target, pname, param);
+    double v[4] = { param, 0, 0, 0 };
+    tex_parameter(ctx, target, pname, v, true);
+}
+
+void GLAPIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexParameteri, target, pname, param);
+    double v[4] = { param, 0, 0, 0 };
+    tex_parameter(ctx, target, pname, v, true);
+}
+
+void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexParameterfv, target, pname, params);
+    int n = sgl_tex_param_count(pname);
+    if (!params && n)
+        return; /* nothing to read */
+    double v[4] = { 0, 0, 0, 0 };
+    for (int k = 0; k < n; k++)
+        v[k] = params[k];
+    tex_parameter(ctx, target, pname, v, false);
+}
+
+void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint *params)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexParameteriv, target, pname, params);
+    int n = sgl_tex_param_count(pname);
+    if (!params && n)
+        return;
+    double v[4] = { 0, 0, 0, 0 };
+    for (int k = 0; k < n; k++)
+        v[k] = pname == GL_TEXTURE_BORDER_COLOR ? norm_int(params[k]) : params[k];
+    tex_parameter(ctx, target, pname, v, false);
+}
+
+/* The values of a parameter, and whether they are colours (normalized for glGet*iv). */
+static int get_tex_parameter(sgl_context *ctx, GLenum target, GLenum pname, double *v,
+                             bool *color)
+{
+    *color = false;
+    int t = sgl_tex_target_index(target);
+    if (t < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return 0;
+    }
+    const sgl_texture_object *o = bound(ctx, t);
+    switch (pname) {
+    case GL_TEXTURE_MIN_FILTER: v[0] = o->min_filter; return 1;
+    case GL_TEXTURE_MAG_FILTER: v[0] = o->mag_filter; return 1;
+    case GL_TEXTURE_WRAP_S: v[0] = o->wrap_s; return 1;
+    case GL_TEXTURE_WRAP_T: v[0] = o->wrap_t; return 1;
+    case GL_TEXTURE_WRAP_R: v[0] = o->wrap_r; return 1;
+    case GL_TEXTURE_BORDER_COLOR:
+        *color = true;
+        for (int k = 0; k < 4; k++)
+            v[k] = o->border_color[k];
+        return 4;
+    /* Mesa reads the priority as a normalized value through glGetTexParameteriv as well. */
+    case GL_TEXTURE_PRIORITY: *color = true; v[0] = o->priority; return 1;
+    case GL_TEXTURE_MIN_LOD: v[0] = o->min_lod; return 1;
+    case GL_TEXTURE_MAX_LOD: v[0] = o->max_lod; return 1;
+    case GL_TEXTURE_BASE_LEVEL: v[0] = o->base_level; return 1;
+    case GL_TEXTURE_MAX_LEVEL: v[0] = o->max_level; return 1;
+    case GL_GENERATE_MIPMAP: v[0] = o->generate_mipmap; return 1;
+    case GL_TEXTURE_COMPARE_MODE: v[0] = o->compare_mode; return 1;
+    case GL_TEXTURE_COMPARE_FUNC: v[0] = o->compare_func; return 1;
+    case GL_DEPTH_TEXTURE_MODE: v[0] = o->depth_mode; return 1;
+    case GL_TEXTURE_RESIDENT: v[0] = 1; return 1;
+    default:
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return 0;
+    }
+}
+
+/* Normalized value to integer as glGet does (api_get.c: x * (2^31 - 1) toward zero). */
+static GLint norm_to_int(double x)
+{
+    return to_int(trunc(x * 2147483647.0));
+}
+
+void GLAPIENTRY glGetTexParameterfv(GLenum target, GLenum pname, GLfloat *params)
+{
+    PRELUDE(ctx);
+    double v[4];
+    bool color;
+    int n = get_tex_parameter(ctx, target, pname, v, &color);
+    for (int k = 0; params && k < n; k++)
+        params[k] = (GLfloat)v[k];
+}
+
+void GLAPIENTRY glGetTexParameteriv(GLenum target, GLenum pname, GLint *params)
+{
+    PRELUDE(ctx);
+    double v[4];
+    bool color;
+    int n = get_tex_parameter(ctx, target, pname, v, &color);
+    for (int k = 0; params && k < n; k++)
+        params[k] = color ? norm_to_int(v[k]) : to_int(v[k]);
+}
+
+/* glGetTexLevelParameter: the values of level `level` of target (proxies included). */
+static bool get_level_parameter(sgl_context *ctx, GLenum target, GLint level, GLenum pname,
+                                GLint *out)
+{
+    bool proxy;
+    int t = image_target(target, target == GL_TEXTURE_1D || target == GL_PROXY_TEXTURE_1D ? 1 : 2,
+                         &proxy);
+    if (t < 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return false;
+    }
+    if (!level_ok(level)) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return false;
+    }
+    const sgl_tex_image *img = proxy ? &ctx->tex.proxy[t][level] : &bound(ctx, t)->level[level];
+    bool defined = img->width > 0;
+    sgl_tex_format f = { 0, { 0 } };
+    if (defined)
+        sgl_tex_format_lookup(img->internal_format, &f);
+    int comp = -1;
+    switch (pname) {
+    case GL_TEXTURE_WIDTH: *out = defined ? img->width + 2 * img->border : 0; return true;
+    case GL_TEXTURE_HEIGHT:
+        *out = !defined ? 0 : t == SGL_TEX_1D ? 1 : img->height + 2 * img->border;
+        return true;
+    case GL_TEXTURE_BORDER: *out = defined ? img->border : 0; return true;
+    /* Spec table 6.18: an undefined level reads internal format 1 (Mesa says GL_RGBA). */
+    case GL_TEXTURE_INTERNAL_FORMAT: *out = defined ? (GLint)img->internal_format : 1; return true;
+    case GL_TEXTURE_RED_SIZE: comp = 0; break;
+    case GL_TEXTURE_GREEN_SIZE: comp = 1; break;
+    case GL_TEXTURE_BLUE_SIZE: comp = 2; break;
+    case GL_TEXTURE_ALPHA_SIZE: comp = 3; break;
+    case GL_TEXTURE_LUMINANCE_SIZE: comp = 4; break;
+    case GL_TEXTURE_INTENSITY_SIZE: comp = 5; break;
+    case GL_TEXTURE_DEPTH_SIZE: comp = 6; break;
+    case GL_TEXTURE_COMPRESSED: *out = 0; return true;
+    default:
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return false;
+    }
+    *out = defined ? f.bits[comp] : 0;
+    return true;
+}
+
+void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params)
+{
+    PRELUDE(ctx);
+    GLint v;
+    if (get_level_parameter(ctx, target, level, pname, &v) && params)
+        params[0] = v;
+}
+
+void GLAPIENTRY glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname,
+                                         GLfloat *params)
+{
+    PRELUDE(ctx);
+    GLint v;
+    if (get_level_parameter(ctx, target, level, pname, &v) && params)
+        params[0] = (GLfloat)v;
+}
+
+/* ---- Environment ---------------------------------------------------------------------------- */
+
+int sgl_tex_env_count(GLenum pname)
+{
+    switch (pname) {
+    case GL_TEXTURE_ENV_COLOR: return 4;
+    case GL_TEXTURE_ENV_MODE: case GL_COMBINE_RGB: case GL_COMBINE_ALPHA:
+    case GL_SOURCE0_RGB: case GL_SOURCE1_RGB: case GL_SOURCE2_RGB:
+    case GL_SOURCE0_ALPHA: case GL_SOURCE1_ALPHA: case GL_SOURCE2_ALPHA:
+    case GL_OPERAND0_RGB: case GL_OPERAND1_RGB: case GL_OPERAND2_RGB:
+    case GL_OPERAND0_ALPHA: case GL_OPERAND1_ALPHA: case GL_OPERAND2_ALPHA:
+    case GL_RGB_SCALE: case GL_ALPHA_SCALE: case GL_TEXTURE_LOD_BIAS:
+        return 1;
+    default: return 0;
+    }
+}
+
+/* Whether pname belongs to target (GL_TEXTURE_ENV or GL_TEXTURE_FILTER_CONTROL). */
+static bool env_pname_ok(GLenum target, GLenum pname)
+{
+    if (target == GL_TEXTURE_FILTER_CONTROL)
+        return pname == GL_TEXTURE_LOD_BIAS;
+    return target == GL_TEXTURE_ENV && sgl_tex_env_count(pname) != 0 &&
+           pname != GL_TEXTURE_LOD_BIAS;
+}
+
+static bool env_source_ok(GLenum s)
+{
+    return s == GL_TEXTURE || s == GL_CONSTANT || s == GL_PRIMARY_COLOR || s == GL_PREVIOUS ||
+           (s >= GL_TEXTURE0 && s < GL_TEXTURE0 + SGL_MAX_TEXTURE_UNITS);
+}
+
+static void tex_env(sgl_context *ctx, GLenum target, GLenum pname, const double *v, bool scalar)
+{
+    if (!env_pname_ok(target, pname) || (scalar && sgl_tex_env_count(pname) != 1)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    sgl_tex_unit *u = &ctx->tex.unit[ctx->active_texture];
+    sgl_tex_unit before = *u;
+    sgl_tex_combine *c = &u->combine;
+    GLenum e = to_enum(v[0]);
+    switch (pname) {
+    case GL_TEXTURE_ENV_MODE:
+        if (e != GL_MODULATE && e != GL_DECAL && e != GL_BLEND && e != GL_REPLACE && e != GL_ADD &&
+            e != GL_COMBINE)
+            goto bad_enum;
+        u->env_mode = e;
+        break;
+    case GL_TEXTURE_ENV_COLOR:
+        for (int k = 0; k < 4; k++)
+            u->env_color[k] = clamp01((float)v[k]);
+        break;
+    case GL_COMBINE_RGB:
+        if (e != GL_REPLACE && e != GL_MODULATE && e != GL_ADD && e != GL_ADD_SIGNED &&
+            e != GL_INTERPOLATE && e != GL_SUBTRACT && e != GL_DOT3_RGB && e != GL_DOT3_RGBA)
+            goto bad_enum;
+        c->mode_rgb = e;
+        break;
+    case GL_COMBINE_ALPHA:
+        if (e != GL_REPLACE && e != GL_MODULATE && e != GL_ADD && e != GL_ADD_SIGNED &&
+            e != GL_INTERPOLATE && e != GL_SUBTRACT)
+            goto bad_enum;
+        c->mode_alpha = e;
+        break;
+    case GL_SOURCE0_RGB: case GL_SOURCE1_RGB: case GL_SOURCE2_RGB:
+        if (!env_source_ok(e))
+            goto bad_enum;
+        c->source_rgb[pname - GL_SOURCE0_RGB] = e;
+        break;
+    case GL_SOURCE0_ALPHA: case GL_SOURCE1_ALPHA: case GL_SOURCE2_ALPHA:
+        if (!env_source_ok(e))
+            goto bad_enum;
+        c->source_alpha[pname - GL_SOURCE0_ALPHA] = e;
+        break;
+    case GL_OPERAND0_RGB: case GL_OPERAND1_RGB: case GL_OPERAND2_RGB:
+        if (e != GL_SRC_COLOR && e != GL_ONE_MINUS_SRC_COLOR && e != GL_SRC_ALPHA &&
+            e != GL_ONE_MINUS_SRC_ALPHA)
+            goto bad_enum;
+        c->operand_rgb[pname - GL_OPERAND0_RGB] = e;
+        break;
+    case GL_OPERAND0_ALPHA: case GL_OPERAND1_ALPHA: case GL_OPERAND2_ALPHA:
+        if (e != GL_SRC_ALPHA && e != GL_ONE_MINUS_SRC_ALPHA)
+            goto bad_enum;
+        c->operand_alpha[pname - GL_OPERAND0_ALPHA] = e;
+        break;
+    case GL_RGB_SCALE: case GL_ALPHA_SCALE:
+        if (v[0] != 1.0 && v[0] != 2.0 && v[0] != 4.0) {
+            sgl_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+        *(pname == GL_RGB_SCALE ? &c->scale_rgb : &c->scale_alpha) = (float)v[0];
+        break;
+    case GL_TEXTURE_LOD_BIAS: u->lod_bias = (float)v[0]; break;
+    default: goto bad_enum;
+    }
+    if (memcmp(&before, u, sizeof before) != 0)
+        ctx->dirty |= TEX_DIRTY;
+    return;
+bad_enum:
+    sgl_error(ctx, GL_INVALID_ENUM);
+}
+
+void GLAPIENTRY glTexEnvf(GLenum target, GLenum pname, GLfloat param)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexEnvf, target, pname, param);
+    double v[4] = { param, 0, 0, 0 };
+    tex_env(ctx, target, pname, v, true);
+}
+
+void GLAPIENTRY glTexEnvi(GLenum target, GLenum pname, GLint param)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexEnvi, target, pname, param);
+    double v[4] = { param, 0, 0, 0 };
+    tex_env(ctx, target, pname, v, true);
+}
+
+void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexEnvfv, target, pname, params);
+    int n = sgl_tex_env_count(pname);
+    if (!params && n)
+        return;
+    double v[4] = { 0, 0, 0, 0 };
+    for (int k = 0; k < n; k++)
+        v[k] = params[k];
+    tex_env(ctx, target, pname, v, false);
+}
+
+void GLAPIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint *params)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexEnviv, target, pname, params);
+    int n = sgl_tex_env_count(pname);
+    if (!params && n)
+        return;
+    double v[4] = { 0, 0, 0, 0 };
+    for (int k = 0; k < n; k++)
+        v[k] = pname == GL_TEXTURE_ENV_COLOR ? norm_int(params[k]) : params[k];
+    tex_env(ctx, target, pname, v, false);
+}
+
+static int get_tex_env(sgl_context *ctx, GLenum target, GLenum pname, double *v, bool *color)
+{
+    *color = false;
+    if (!env_pname_ok(target, pname)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return 0;
+    }
+    const sgl_tex_unit *u = &ctx->tex.unit[ctx->active_texture];
+    const sgl_tex_combine *c = &u->combine;
+    switch (pname) {
+    case GL_TEXTURE_ENV_MODE: v[0] = u->env_mode; return 1;
+    case GL_TEXTURE_ENV_COLOR:
+        *color = true;
+        for (int k = 0; k < 4; k++)
+            v[k] = u->env_color[k];
+        return 4;
+    case GL_COMBINE_RGB: v[0] = c->mode_rgb; return 1;
+    case GL_COMBINE_ALPHA: v[0] = c->mode_alpha; return 1;
+    case GL_SOURCE0_RGB: case GL_SOURCE1_RGB: case GL_SOURCE2_RGB:
+        v[0] = c->source_rgb[pname - GL_SOURCE0_RGB]; return 1;
+    case GL_SOURCE0_ALPHA: case GL_SOURCE1_ALPHA: case GL_SOURCE2_ALPHA:
+        v[0] = c->source_alpha[pname - GL_SOURCE0_ALPHA]; return 1;
+    case GL_OPERAND0_RGB: case GL_OPERAND1_RGB: case GL_OPERAND2_RGB:
+        v[0] = c->operand_rgb[pname - GL_OPERAND0_RGB]; return 1;
+    case GL_OPERAND0_ALPHA: case GL_OPERAND1_ALPHA: case GL_OPERAND2_ALPHA:
+        v[0] = c->operand_alpha[pname - GL_OPERAND0_ALPHA]; return 1;
+    case GL_RGB_SCALE: v[0] = c->scale_rgb; return 1;
+    case GL_ALPHA_SCALE: v[0] = c->scale_alpha; return 1;
+    default: v[0] = u->lod_bias; return 1; /* GL_TEXTURE_LOD_BIAS */
+    }
+}
+
+void GLAPIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params)
+{
+    PRELUDE(ctx);
+    double v[4];
+    bool color;
+    int n = get_tex_env(ctx, target, pname, v, &color);
+    for (int k = 0; params && k < n; k++)
+        params[k] = (GLfloat)v[k];
+}
+
+void GLAPIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint *params)
+{
+    PRELUDE(ctx);
+    double v[4];
+    bool color;
+    int n = get_tex_env(ctx, target, pname, v, &color);
+    for (int k = 0; params && k < n; k++)
+        params[k] = color ? norm_to_int(v[k]) : to_int(v[k]);
+}
+
+/* ---- Texture coordinate generation ---------------------------------------------------------- */
+
+int sgl_tex_gen_count(GLenum pname)
+{
+    switch (pname) {
+    case GL_TEXTURE_GEN_MODE: return 1;
+    case GL_OBJECT_PLANE: case GL_EYE_PLANE: return 4;
+    default: return 0;
+    }
+}
+
+static void tex_gen(sgl_context *ctx, GLenum coord, GLenum pname, const double *v, bool scalar)
+{
+    if (coord < GL_S || coord > GL_Q || sgl_tex_gen_count(pname) == 0 ||
+        (scalar && pname != GL_TEXTURE_GEN_MODE)) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    int c = (int)(coord - GL_S);
+    sgl_texgen *g = &ctx->tex.unit[ctx->active_texture].gen[c];
+    sgl_texgen before = *g;
+    if (pname == GL_TEXTURE_GEN_MODE) {
+        GLenum m = to_enum(v[0]);
+        bool ok = m == GL_OBJECT_LINEAR || m == GL_EYE_LINEAR ||
+                  (m == GL_SPHERE_MAP && c <= 1) ||
+                  ((m == GL_REFLECTION_MAP || m == GL_NORMAL_MAP) && c <= 2);
+        if (!ok) {
+            sgl_error(ctx, GL_INVALID_ENUM);
+            return;
+        }
+        g->mode = m;
+    } else if (pname == GL_OBJECT_PLANE) {
+        for (int k = 0; k < 4; k++)
+            g->object_plane[k] = (float)v[k];
+    } else {
+        /* Spec 2.11.4: the eye plane is (p1 p2 p3 p4) M^-1 with M the modelview now. */
+        float inv[16];
+        if (!sgl_mat4_invert(inv, ctx->modelview.m[ctx->modelview.depth]))
+            sgl_mat4_identity(inv);
+        for (int k = 0; k < 4; k++)
+            g->eye_plane[k] = (float)(v[0] * inv[k * 4] + v[1] * inv[k * 4 + 1] +
+                                      v[2] * inv[k * 4 + 2] + v[3] * inv[k * 4 + 3]);
+    }
+    if (memcmp(&before, g, sizeof before) != 0)
+        ctx->dirty |= TEX_DIRTY;
+}
+
+void GLAPIENTRY glTexGend(GLenum coord, GLenum pname, GLdouble param)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexGenf, coord, pname, (GLfloat)param);
+    double v[4] = { param, 0, 0, 0 };
+    tex_gen(ctx, coord, pname, v, true);
+}
+
+void GLAPIENTRY glTexGenf(GLenum coord, GLenum pname, GLfloat param)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexGenf, coord, pname, param);
+    double v[4] = { param, 0, 0, 0 };
+    tex_gen(ctx, coord, pname, v, true);
+}
+
+void GLAPIENTRY glTexGeni(GLenum coord, GLenum pname, GLint param)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexGeni, coord, pname, param);
+    double v[4] = { param, 0, 0, 0 };
+    tex_gen(ctx, coord, pname, v, true);
+}
+
+void GLAPIENTRY glTexGendv(GLenum coord, GLenum pname, const GLdouble *params)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexGendv, coord, pname, params);
+    int n = sgl_tex_gen_count(pname);
+    if (!params && n)
+        return;
+    double v[4] = { 0, 0, 0, 0 };
+    for (int k = 0; k < n; k++)
+        v[k] = params[k];
+    tex_gen(ctx, coord, pname, v, false);
+}
+
+void GLAPIENTRY glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexGenfv, coord, pname, params);
+    int n = sgl_tex_gen_count(pname);
+    if (!params && n)
+        return;
+    double v[4] = { 0, 0, 0, 0 };
+    for (int k = 0; k < n; k++)
+        v[k] = params[k];
+    tex_gen(ctx, coord, pname, v, false);
+}
+
+void GLAPIENTRY glTexGeniv(GLenum coord, GLenum pname, const GLint *params)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, TexGeniv, coord, pname, params);
+    int n = sgl_tex_gen_count(pname);
+    if (!params && n)
+        return;
+    double v[4] = { 0, 0, 0, 0 };
+    for (int k = 0; k < n; k++)
+        v[k] = params[k];
+    tex_gen(ctx, coord, pname, v, false);
+}
+
+static int get_tex_gen(sgl_context *ctx, GLenum coord, GLenum pname, double *v)
+{
+    if (coord < GL_S || coord > GL_Q || sgl_tex_gen_count(pname) == 0) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return 0;
+    }
+    const sgl_texgen *g = &ctx->tex.unit[ctx->active_texture].gen[coord - GL_S];
+    if (pname == GL_TEXTURE_GEN_MODE) {
+        v[0] = g->mode;
+        return 1;
+    }
+    const float *p = pname == GL_OBJECT_PLANE ? g->object_plane : g->eye_plane;
+    for (int k = 0; k < 4; k++)
+        v[k] = p[k];
+    return 4;
+}
+
+void GLAPIENTRY glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params)
+{
+    PRELUDE(ctx);
+    double v[4];
+    int n = get_tex_gen(ctx, coord, pname, v);
+    for (int k = 0; params && k < n; k++)
+        params[k] = v[k];
+}
+
+void GLAPIENTRY glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params)
+{
+    PRELUDE(ctx);
+    double v[4];
+    int n = get_tex_gen(ctx, coord, pname, v);
+    for (int k = 0; params && k < n; k++)
+        params[k] = (GLfloat)v[k];
+}
+
+void GLAPIENTRY glGetTexGeniv(GLenum coord, GLenum pname, GLint *params)
+{
+    PRELUDE(ctx);
+    double v[4];
+    int n = get_tex_gen(ctx, coord, pname, v);
+    for (int k = 0; params && k < n; k++)
+        params[k] = to_int(v[k]);
+}
+
+/* ---- Display lists: images ------------------------------------------------------------------ */
+
+GLenum sgl_tex_list_image(sgl_context *ctx, int dims, bool sub, GLenum target, GLsizei w,
+                          GLsizei h, GLenum format, GLenum type, const GLvoid *pixels,
+                          size_t *words, GLenum *stored_format)
+{
+    (void)ctx;
+    (void)target;
+    (void)sub;
+    *words = 0;
+    *stored_format = GL_RGBA;
+    GLenum e = format_type_error(format, type);
+    if (e != GL_NO_ERROR)
+        return e;
+    *stored_format = is_depth_format(format) ? GL_DEPTH_COMPONENT : GL_RGBA;
+    if (dims == 1)
+        h = 1;
+    /* Sizes the call will refuse store nothing: the replay raises the error. */
+    if (!pixels || w <= 0 || h <= 0 || w > SGL_MAX_TEXTURE_SIZE + 2 ||
+        h > SGL_MAX_TEXTURE_SIZE + 2)
+        return GL_NO_ERROR;
+    *words = (size_t)w * (size_t)h * (is_depth_format(format) ? 1 : 4);
+    return GL_NO_ERROR;
+}
+
+void sgl_tex_list_unpack(sgl_context *ctx, GLsizei w, GLsizei h, GLenum format, GLenum type,
+                         const GLvoid *pixels, float *out)
+{
+    /* Unpacked with the unpack store now; pixel transfer happens when the list runs, as the
+     * replay passes the values through glTexImage again (Mesa keeps the same order). */
+    if (is_depth_format(format))
+        sgl_unpack_depth(&ctx->unpack, w, h, type, pixels, out);
+    else
+        sgl_unpack_rgba(&ctx->unpack, w, h, format, type, pixels, out);
+}
+
+void sgl_tex_list_replay(sgl_context *ctx, int kind, GLenum target, GLint level, GLint a,
+                         GLint b, GLsizei w, GLsizei h, GLint border, GLenum format,
+                         const float *pixels)
+{
+    sgl_pixel_store saved = ctx->unpack;
+    memset(&ctx->unpack, 0, sizeof ctx->unpack);
+    ctx->unpack.alignment = 4; /* float rows are always 4-byte aligned */
+    switch (kind) {
+    case 0: glTexImage1D(target, level, a, w, border, format, GL_FLOAT, pixels); break;
+    case 1: glTexImage2D(target, level, a, w, h, border, format, GL_FLOAT, pixels); break;
+    case 2: glTexSubImage1D(target, level, a, w, format, GL_FLOAT, pixels); break;
+    default: glTexSubImage2D(target, level, a, b, w, h, format, GL_FLOAT, pixels); break;
+    }
+    ctx->unpack = saved;
+}

@@ -1,0 +1,476 @@
+/* mipmap.c - GLU image scaling (gluScaleImage) and mipmap building (gluBuild1DMipmaps,
+ * gluBuild2DMipmaps and their *Levels forms).
+ *
+ * Images are unpacked with the GL_UNPACK_* pixel store into 16-bit components and packed back
+ * with GL_PACK_* (gluScaleImage) or handed to glTexImage with the unpack store cleared (mipmaps).
+ * The components are "ushort units" (0..65535: a byte b becomes b * 257, back as u >> 8) for
+ * gluScaleImage and the 1D builder, and the type's own values for the 2D builder with unsigned
+ * byte and short data; the scaling is a box filter (scale() says which variant for which). All
+ * of this is what Mesa's GLU 9.0 does, down to the rounding, which tests/glu checks byte for
+ * byte (gluScaleImage, 2D levels) or within one (1D levels) against it. */
+#include "glu_internal.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    GLint alignment, row_length, skip_rows, skip_pixels;
+    GLboolean swap_bytes;
+} store_modes;
+
+static void get_store(store_modes *m, int pack)
+{
+    GLint v = 0;
+    glGetIntegerv(pack ? GL_PACK_ALIGNMENT : GL_UNPACK_ALIGNMENT, &m->alignment);
+    glGetIntegerv(pack ? GL_PACK_ROW_LENGTH : GL_UNPACK_ROW_LENGTH, &m->row_length);
+    glGetIntegerv(pack ? GL_PACK_SKIP_ROWS : GL_UNPACK_SKIP_ROWS, &m->skip_rows);
+    glGetIntegerv(pack ? GL_PACK_SKIP_PIXELS : GL_UNPACK_SKIP_PIXELS, &m->skip_pixels);
+    glGetIntegerv(pack ? GL_PACK_SWAP_BYTES : GL_UNPACK_SWAP_BYTES, &v);
+    m->swap_bytes = v != 0;
+    if (m->alignment != 1 && m->alignment != 2 && m->alignment != 4 && m->alignment != 8)
+        m->alignment = 4; /* no GL context (glGet left it unset): the GL default */
+}
+
+/* Components per pixel of a format; 0 when GLU does not take it. */
+static int format_components(GLenum format)
+{
+    switch (format) {
+    case GL_COLOR_INDEX:
+    case GL_STENCIL_INDEX:
+    case GL_DEPTH_COMPONENT:
+    case GL_RED:
+    case GL_GREEN:
+    case GL_BLUE:
+    case GL_ALPHA:
+    case GL_LUMINANCE:
+        return 1;
+    case GL_LUMINANCE_ALPHA:
+        return 2;
+    case GL_RGB:
+    case GL_BGR:
+        return 3;
+    case GL_RGBA:
+    case GL_BGRA:
+        return 4;
+    default:
+        return 0;
+    }
+}
+
+/* Bytes per component of a type; 0 for types this GLU does not take (GL_BITMAP and the packed
+ * types are refused with GLU_INVALID_ENUM: see the README). */
+static int type_size(GLenum type)
+{
+    switch (type) {
+    case GL_UNSIGNED_BYTE:
+    case GL_BYTE:
+        return 1;
+    case GL_UNSIGNED_SHORT:
+    case GL_SHORT:
+        return 2;
+    case GL_UNSIGNED_INT:
+    case GL_INT:
+    case GL_FLOAT:
+        return 4;
+    default:
+        return 0;
+    }
+}
+
+/* Byte offset of row r's first pixel and the row stride, for an image of `width` pixels of
+ * `psize` bytes (component size `csize`) under pixel store m (OpenGL 1.5, section 3.6.4). */
+static size_t row_stride(const store_modes *m, int width, int components, int csize)
+{
+    size_t len = (size_t)(m->row_length > 0 ? m->row_length : width) * (size_t)components;
+    size_t bytes = len * (size_t)csize;
+    if (csize < m->alignment) /* rows padded to the alignment (not for components wider) */
+        bytes = (bytes + (size_t)m->alignment - 1) / (size_t)m->alignment * (size_t)m->alignment;
+    return bytes;
+}
+
+static void swap_copy(unsigned char *dst, const unsigned char *src, int size, int swap)
+{
+    for (int i = 0; i < size; i++)
+        dst[i] = swap ? src[size - 1 - i] : src[i];
+}
+
+/* One component from client memory to ushort units. Negative values of the signed types become
+ * 0 (the intermediate form is unsigned). */
+static float to_ushort(const unsigned char *p, GLenum type, int swap)
+{
+    unsigned char b[4];
+    swap_copy(b, p, type_size(type), swap);
+    switch (type) {
+    case GL_UNSIGNED_BYTE: return (float)(b[0] * 257u);
+    case GL_BYTE: { int8_t v; memcpy(&v, b, 1); return v > 0 ? (float)(v * 516) : 0.0f; }
+    case GL_UNSIGNED_SHORT: { uint16_t v; memcpy(&v, b, 2); return (float)v; }
+    case GL_SHORT: { int16_t v; memcpy(&v, b, 2); return v > 0 ? (float)(v * 2) : 0.0f; }
+    case GL_UNSIGNED_INT: { uint32_t v; memcpy(&v, b, 4); return (float)(v >> 16); }
+    case GL_INT: { int32_t v; memcpy(&v, b, 4); return v > 0 ? (float)(v >> 15) : 0.0f; }
+    default: {
+        float v;
+        memcpy(&v, b, 4);
+        v = v < 0.0f ? 0.0f : v > 1.0f ? 1.0f : v;
+        return (float)(uint16_t)(v * 65535.0f);
+    }
+    }
+}
+
+static void from_ushort(unsigned char *p, GLenum type, int swap, uint16_t u)
+{
+    unsigned char b[4];
+    int size = type_size(type);
+    switch (type) {
+    case GL_UNSIGNED_BYTE: b[0] = (unsigned char)(u >> 8); break;
+    case GL_BYTE: { int8_t v = (int8_t)(u / 516); memcpy(b, &v, 1); break; }
+    case GL_UNSIGNED_SHORT: memcpy(b, &u, 2); break;
+    case GL_SHORT: { int16_t v = (int16_t)(u / 2); memcpy(b, &v, 2); break; }
+    case GL_UNSIGNED_INT: { uint32_t v = (uint32_t)u * 65537u; memcpy(b, &v, 4); break; }
+    case GL_INT: { int32_t v = (int32_t)((uint32_t)u << 15); memcpy(b, &v, 4); break; }
+    default: { float v = u / 65535.0f; memcpy(b, &v, 4); break; }
+    }
+    swap_copy(p, b, size, swap);
+}
+
+/* Whether the mipmap builders keep `type`'s own units (see build()). */
+static int native_units(GLenum type)
+{
+    return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT;
+}
+
+/* Client image -> ushort units (or, with `native`, the type's own integer values), width*height*nc
+ * values, row 0 first. */
+static void unpack_image(const store_modes *m, int w, int h, int nc, GLenum type, int native,
+                         const void *data, uint16_t *out)
+{
+    int cs = type_size(type);
+    size_t stride = row_stride(m, w, nc, cs);
+    const unsigned char *base = (const unsigned char *)data + (size_t)m->skip_rows * stride +
+                                (size_t)m->skip_pixels * (size_t)nc * (size_t)cs;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w * nc; x++)
+        {
+            float u = to_ushort(base + y * stride + (size_t)x * cs, type, m->swap_bytes && cs > 1);
+            out[(size_t)y * w * nc + x] = (uint16_t)(native && type == GL_UNSIGNED_BYTE ? u / 257.0f : u);
+        }
+}
+
+static void pack_image(const store_modes *m, int w, int h, int nc, GLenum type, int native,
+                       const uint16_t *in, void *data)
+{
+    int cs = type_size(type);
+    size_t stride = row_stride(m, w, nc, cs);
+    unsigned char *base = (unsigned char *)data + (size_t)m->skip_rows * stride +
+                          (size_t)m->skip_pixels * (size_t)nc * (size_t)cs;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w * nc; x++)
+        {
+            uint16_t u = in[(size_t)y * w * nc + x];
+            if (native && type == GL_UNSIGNED_BYTE)
+                u = (uint16_t)(u * 257u);
+            from_ushort(base + y * stride + (size_t)x * cs, type, m->swap_bytes && cs > 1, u);
+        }
+}
+
+/* Box-filter scaling (see the file comment), in float arithmetic as Mesa's. Two variants, as in
+ * Mesa's GLU (measured: each matches its bytes):
+ *   gluScaleImage (mip == 0): output pixel j covers its own extent [j, j + 1) * (wi / wo) when
+ *     shrinking, one input pixel's width around its centre when enlarging; input indices wrap
+ *     around the edges; the result is (sum + 0.5) / covered area, truncated;
+ *   the mipmap builders (mip != 0): always [j, j + 1) * (wi / wo), indices clamped to the image,
+ *     the result sum / (wi / wo * hi / ho), truncated. */
+static void scale(int nc, int wi, int hi, const uint16_t *in, int wo, int ho, uint16_t *out,
+                  int mip)
+{
+    if (wi == 2 * wo && hi == 2 * ho) {
+        for (int y = 0; y < ho; y++)
+            for (int x = 0; x < wo; x++)
+                for (int k = 0; k < nc; k++) {
+                    const uint16_t *p = in + ((size_t)(2 * y) * wi + 2 * x) * nc + k;
+                    unsigned s = p[0] + p[nc] + p[(size_t)wi * nc] + p[(size_t)wi * nc + nc];
+                    out[((size_t)y * wo + x) * nc + k] = (uint16_t)((s + 2) / 4);
+                }
+        return;
+    }
+    float cy = (float)hi / ho, cx = (float)wi / wo;
+    for (int i = 0; i < ho; i++) {
+        float yc = cy * (i + 0.5f);
+        float y0 = mip || hi > ho ? yc - cy / 2 : yc - 0.5f, y1 = mip || hi > ho ? yc + cy / 2 : yc + 0.5f;
+        for (int j = 0; j < wo; j++) {
+            float xc = cx * (j + 0.5f);
+            float x0 = mip || wi > wo ? xc - cx / 2 : xc - 0.5f;
+            float x1 = mip || wi > wo ? xc + cx / 2 : xc + 0.5f;
+            float sum[4] = {0, 0, 0, 0}, area = 0.0f;
+            for (int yi = (int)floorf(y0); (float)yi < y1; yi++) {
+                float ya = fmaxf((float)yi, y0), yb = fminf((float)(yi + 1), y1);
+                float wy = yb - ya;
+                int row = mip ? (yi < hi ? yi : hi - 1) : ((yi % hi) + hi) % hi;
+                for (int xi = (int)floorf(x0); (float)xi < x1; xi++) {
+                    float xa = fmaxf((float)xi, x0), xb = fminf((float)(xi + 1), x1);
+                    float wgt = (xb - xa) * wy;
+                    int col = mip ? (xi < wi ? xi : wi - 1) : ((xi % wi) + wi) % wi;
+                    area += wgt;
+                    for (int k = 0; k < nc; k++)
+                        sum[k] += in[((size_t)row * wi + col) * nc + k] * wgt;
+                }
+            }
+            for (int k = 0; k < nc; k++)
+                out[((size_t)i * wo + j) * nc + k] =
+                    (uint16_t)(mip ? sum[k] / (cx * cy) : (sum[k] + 0.5f) / area);
+        }
+    }
+}
+
+GLAPI GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GLenum typeIn,
+                                     const void *dataIn, GLsizei wOut, GLsizei hOut,
+                                     GLenum typeOut, GLvoid *dataOut)
+{
+    if (wIn == 0 || hIn == 0 || wOut == 0 || hOut == 0)
+        return 0;
+    if (wIn < 0 || hIn < 0 || wOut < 0 || hOut < 0)
+        return GLU_INVALID_VALUE;
+    int nc = format_components(format);
+    if (!nc || !type_size(typeIn) || !type_size(typeOut))
+        return GLU_INVALID_ENUM;
+    uint16_t *before = malloc((size_t)wIn * hIn * nc * sizeof *before);
+    uint16_t *after = malloc((size_t)wOut * hOut * nc * sizeof *after);
+    if (!before || !after) {
+        free(before);
+        free(after);
+        return GLU_OUT_OF_MEMORY;
+    }
+    store_modes unpack, pack;
+    get_store(&unpack, 0);
+    get_store(&pack, 1);
+    unpack_image(&unpack, wIn, hIn, nc, typeIn, 0, dataIn, before);
+    scale(nc, wIn, hIn, before, wOut, hOut, after, 0);
+    pack_image(&pack, wOut, hOut, nc, typeOut, 0, after, dataOut);
+    free(before);
+    free(after);
+    return 0;
+}
+
+/* The power of two GLU picks for a texture side: the top two bits of n decide, rounding 3 * 2^k
+ * and above up to 4 * 2^k, and below down to 2^k (Mesa's GLU; measured: 5 -> 4, 6 -> 8). */
+static int nearest_power(int n)
+{
+    int p = 1;
+    while (n > 1) {
+        if (n == 3)
+            return p * 4;
+        n >>= 1;
+        p *= 2;
+    }
+    return p;
+}
+
+static int is_power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
+
+/* Upload the ushort image as levels [level .. ], halving down to 1x1 (one side stays at 1 when
+ * it gets there first); only levels base..max are sent to GL. `w`, `h` are level `level`'s size;
+ * h == 0 means a 1D texture. */
+static GLint build_levels(GLenum target, GLint internal_format, int w, int h, GLenum format,
+                          GLenum type, int nc, int level, int base, int max, uint16_t *img)
+{
+    int oned = h == 0;
+    if (oned)
+        h = 1;
+    int cs = type_size(type);
+    unsigned char *packed = malloc((size_t)w * h * nc * cs);
+    uint16_t *half = malloc((size_t)(w / 2 + 1) * (h / 2 + 1) * nc * sizeof *half);
+    if (!packed || !half) {
+        free(packed);
+        free(half);
+        return GLU_OUT_OF_MEMORY;
+    }
+    /* Our images are tightly packed: clear the unpack store for the uploads, restore it after. */
+    glPushClientAttrib(GL_CLIENT_PIXEL_STORE_BIT);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
+    store_modes tight = {1, 0, 0, 0, GL_FALSE};
+    for (;;) {
+        if (level >= base && level <= max) {
+            pack_image(&tight, w, h, nc, type, !oned && native_units(type), img, packed);
+            if (oned)
+                glTexImage1D(target, level, internal_format, w, 0, format, type, packed);
+            else
+                glTexImage2D(target, level, internal_format, w, h, 0, format, type, packed);
+        }
+        if ((w == 1 && h == 1) || level >= max)
+            break;
+        int nw = w > 1 ? w / 2 : 1, nh = h > 1 ? h / 2 : 1;
+        /* Average 2x2 blocks rounded, or, once one side is 1, pairs along the other truncated
+         * (Mesa's GLU, measured). */
+        for (int y = 0; y < nh; y++)
+            for (int x = 0; x < nw; x++)
+                for (int k = 0; k < nc; k++) {
+                    int x0 = w > 1 ? 2 * x : x, y0 = h > 1 ? 2 * y : y;
+                    int x1 = w > 1 ? x0 + 1 : x0, y1 = h > 1 ? y0 + 1 : y0;
+                    unsigned a = img[((size_t)y0 * w + x0) * nc + k];
+                    unsigned b = img[((size_t)y0 * w + x1) * nc + k];
+                    unsigned c = img[((size_t)y1 * w + x0) * nc + k];
+                    unsigned d = img[((size_t)y1 * w + x1) * nc + k];
+                    half[((size_t)y * nw + x) * nc + k] =
+                        (uint16_t)(w > 1 && h > 1 ? (a + b + c + d + 2) / 4
+                                   : w > 1        ? (a + b) / 2
+                                                  : (a + c) / 2);
+                }
+        memcpy(img, half, (size_t)nw * nh * nc * sizeof *img);
+        w = nw;
+        h = nh;
+        level++;
+    }
+    glPopClientAttrib();
+    free(packed);
+    free(half);
+    return 0;
+}
+
+/* Shared front end of the mipmap builders: checks, unpack, scale level 0 to `w2` x `h2`. */
+static GLint build(GLenum target, GLint internal_format, int w, int h, int w2, int h2,
+                   GLenum format, GLenum type, int level, int base, int max, const void *data)
+{
+    int nc = format_components(format);
+    if (!nc || !type_size(type))
+        return GLU_INVALID_ENUM;
+    int hh = h ? h : 1, hh2 = h2 ? h2 : 1;
+    uint16_t *img = malloc((size_t)w * hh * nc * sizeof *img);
+    uint16_t *img2 = malloc((size_t)w2 * hh2 * nc * sizeof *img2);
+    if (!img || !img2) {
+        free(img);
+        free(img2);
+        return GLU_OUT_OF_MEMORY;
+    }
+    store_modes unpack;
+    get_store(&unpack, 0);
+    /* 2D images scale in the type's own units with the mipmap filter, 1D ones in ushort units
+     * with gluScaleImage's (Mesa's GLU builds the two through different code; measured). */
+    int oned = h == 0;
+    unpack_image(&unpack, w, hh, nc, type, !oned && native_units(type), data, img);
+    if (w != w2 || hh != hh2)
+        scale(nc, w, hh, img, w2, hh2, img2, !oned);
+    else
+        memcpy(img2, img, (size_t)w * hh * nc * sizeof *img);
+    free(img);
+    GLint r = build_levels(target, internal_format, w2, h2, format, type, nc, level, base, max, img2);
+    free(img2);
+    return r;
+}
+
+/* Level count below a size: log2 of the largest side. */
+static int log2_int(int n)
+{
+    int l = 0;
+    while (n > 1) {
+        n >>= 1;
+        l++;
+    }
+    return l;
+}
+
+/* The level-0 size GLU uses: each side to its nearest power of two, then both halved together
+ * while the larger exceeds GL_MAX_TEXTURE_SIZE. */
+static void fit_size(int w, int h, int *w2, int *h2)
+{
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    if (max_size <= 0)
+        max_size = 1024;
+    *w2 = nearest_power(w);
+    *h2 = h ? nearest_power(h) : 0;
+    while (*w2 > max_size || *h2 > max_size) {
+        if (*w2 > 1)
+            *w2 /= 2;
+        if (*h2 > 1)
+            *h2 /= 2;
+    }
+}
+
+GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width,
+                                         GLenum format, GLenum type, const void *data)
+{
+    if (width < 1)
+        return GLU_INVALID_VALUE;
+    int w2, h2;
+    fit_size(width, 0, &w2, &h2);
+    int levels = log2_int(w2);
+    return build(target, internalFormat, width, 0, w2, 0, format, type, 0, 0, levels, data);
+}
+
+GLAPI GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width,
+                                         GLsizei height, GLenum format, GLenum type,
+                                         const void *data)
+{
+    if (width < 1 || height < 1)
+        return GLU_INVALID_VALUE;
+    int w2, h2;
+    fit_size(width, height, &w2, &h2);
+    int levels = log2_int(w2 > h2 ? w2 : h2);
+    return build(target, internalFormat, width, height, w2, h2, format, type, 0, 0, levels, data);
+}
+
+/* The *Levels forms take a power-of-two image as level `level` and send levels base..max. */
+static GLint check_levels(int w, int h, int level, int base, int max)
+{
+    if (w < 1 || h < 1)
+        return GLU_INVALID_VALUE;
+    int top = level + log2_int(w > h ? w : h);
+    if (level < 0 || base < level || base > max || max > top || !is_power_of_two(w) ||
+        !is_power_of_two(h))
+        return GLU_INVALID_VALUE;
+    return 0;
+}
+
+GLAPI GLint GLAPIENTRY gluBuild1DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width,
+                                              GLenum format, GLenum type, GLint level, GLint base,
+                                              GLint max, const void *data)
+{
+    GLint e = check_levels(width, 1, level, base, max);
+    if (e)
+        return e;
+    return build(target, internalFormat, width, 0, width, 0, format, type, level, base, max, data);
+}
+
+GLAPI GLint GLAPIENTRY gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width,
+                                              GLsizei height, GLenum format, GLenum type,
+                                              GLint level, GLint base, GLint max,
+                                              const void *data)
+{
+    GLint e = check_levels(width, height, level, base, max);
+    if (e)
+        return e;
+    return build(target, internalFormat, width, height, width, height, format, type, level, base,
+                 max, data);
+}
+
+/* 3D textures are not part of softgl: the 3D builders report GLU_INVALID_ENUM for the target
+ * after checking their sizes, and send nothing. */
+GLAPI GLint GLAPIENTRY gluBuild3DMipmaps(GLenum target, GLint internalFormat, GLsizei width,
+                                         GLsizei height, GLsizei depth, GLenum format,
+                                         GLenum type, const void *data)
+{
+    (void)target;
+    (void)internalFormat;
+    (void)format;
+    (void)type;
+    (void)data;
+    if (width < 1 || height < 1 || depth < 1)
+        return GLU_INVALID_VALUE;
+    return GLU_INVALID_ENUM;
+}
+
+GLAPI GLint GLAPIENTRY gluBuild3DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width,
+                                              GLsizei height, GLsizei depth, GLenum format,
+                                              GLenum type, GLint level, GLint base, GLint max,
+                                              const void *data)
+{
+    (void)level;
+    (void)base;
+    (void)max;
+    return gluBuild3DMipmaps(target, internalFormat, width, height, depth, format, type, data);
+}

@@ -1,0 +1,817 @@
+/* texture.c - texture objects and their names, image storage and mipmap generation, completeness
+ * (spec 3.8.10) and the per-unit choice of the object each unit samples.
+ *
+ * The name table is an array sorted by name. A name is in it from glGenTextures (obj NULL: the
+ * name is reserved, spec 3.8.12) or from its first glBindTexture (obj set) until
+ * glDeleteTextures. Units point at objects directly; every unbinding (glDeleteTextures) resets
+ * the pointers, so no unit ever points at a freed object. */
+#include "texture.h"
+#include "alloc.h"
+#include "attrib.h"
+#include "context.h"
+
+#include <assert.h>
+#include <math.h>
+#include <string.h>
+
+typedef struct name_entry {
+    GLuint name;
+    sgl_texture_object *obj; /* NULL while only generated */
+} name_entry;
+
+struct sgl_tex_names {
+    name_entry *e;     /* sorted by name, names unique and non-zero */
+    size_t count, cap;
+    GLuint max_name;   /* highest name ever used: glGenTextures hands out names above it first */
+};
+
+/* ---- Objects ------------------------------------------------------------------------------- */
+
+static void object_init(sgl_texture_object *o, GLuint name, GLenum target)
+{
+    memset(o, 0, sizeof *o);
+    o->name = name;
+    o->target = target;
+    o->min_filter = GL_NEAREST_MIPMAP_LINEAR;
+    o->mag_filter = GL_LINEAR;
+    o->wrap_s = o->wrap_t = o->wrap_r = GL_REPEAT;
+    o->min_lod = -1000.0f;
+    o->max_lod = 1000.0f;
+    o->base_level = 0;
+    o->max_level = 1000;
+    o->priority = 1.0f;
+    o->generate_mipmap = false;
+    o->compare_mode = GL_NONE;
+    o->compare_func = GL_LEQUAL;
+    o->depth_mode = GL_LUMINANCE;
+    sgl_tex_object_validate(o);
+}
+
+static sgl_texture_object *object_new(GLuint name, GLenum target)
+{
+    sgl_texture_object *o = sgl_malloc(sizeof *o);
+    if (o)
+        object_init(o, name, target);
+    return o;
+}
+
+static void object_free(sgl_texture_object *o)
+{
+    if (!o)
+        return;
+    for (int l = 0; l < SGL_MAX_TEXTURE_LEVELS; l++)
+        sgl_tex_image_free(&o->level[l]);
+    sgl_free(o);
+}
+
+int sgl_tex_target_index(GLenum target)
+{
+    return target == GL_TEXTURE_1D ? SGL_TEX_1D : target == GL_TEXTURE_2D ? SGL_TEX_2D : -1;
+}
+
+static const GLenum target_enum[SGL_TEX_TARGETS] = { GL_TEXTURE_1D, GL_TEXTURE_2D };
+
+/* ---- Name table ---------------------------------------------------------------------------- */
+
+static size_t lower_bound(const struct sgl_tex_names *t, GLuint name)
+{
+    size_t lo = 0, hi = t->count;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (t->e[mid].name < name)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
+static name_entry *find(const struct sgl_tex_names *t, GLuint name)
+{
+    size_t i = lower_bound(t, name);
+    return i < t->count && t->e[i].name == name ? &t->e[i] : NULL;
+}
+
+/* Room for `more` entries; false on OOM (table unchanged). */
+static bool reserve(struct sgl_tex_names *t, size_t more)
+{
+    if (more > SIZE_MAX / sizeof *t->e - t->count)
+        return false;
+    size_t need = t->count + more;
+    if (need <= t->cap)
+        return true;
+    size_t c = t->cap ? t->cap : 16;
+    while (c < need)
+        c = c > SIZE_MAX / sizeof *t->e / 2 ? need : c * 2;
+    name_entry *n = sgl_realloc(t->e, c * sizeof *n);
+    if (!n)
+        return false;
+    t->e = n;
+    t->cap = c;
+    return true;
+}
+
+/* Insert (room reserved, name unused). */
+static name_entry *insert(struct sgl_tex_names *t, GLuint name, sgl_texture_object *obj)
+{
+    size_t i = lower_bound(t, name);
+    memmove(t->e + i + 1, t->e + i, (t->count - i) * sizeof *t->e);
+    t->e[i] = (name_entry){ name, obj };
+    t->count++;
+    if (name > t->max_name)
+        t->max_name = name;
+    return &t->e[i];
+}
+
+bool sgl_tex_gen(sgl_context *ctx, GLsizei n, GLuint *names)
+{
+    struct sgl_tex_names *t = ctx->tex.names;
+    assert(n >= 0);
+    if (n == 0)
+        return true;
+    if (!reserve(t, (size_t)n))
+        return false;
+    /* Names above every name used so far, as Mesa hands them out; once those run out, the
+     * lowest unused names (a linear scan: only reached after 2^32 names were used). */
+    GLuint next = t->max_name;
+    bool above = true;
+    for (GLsizei k = 0; k < n; k++) {
+        if (above && next < UINT32_MAX) {
+            next++;
+        } else {
+            if (above) {
+                above = false;
+                next = 0;
+            }
+            do
+                next++; /* some name is free: the table holds fewer than 2^32 - 1 */
+            while (find(t, next));
+        }
+        insert(t, next, NULL);
+        names[k] = next;
+    }
+    return true;
+}
+
+bool sgl_tex_is(const sgl_context *ctx, GLuint name)
+{
+    const name_entry *e = name ? find(ctx->tex.names, name) : NULL;
+    return e && e->obj;
+}
+
+sgl_texture_object *sgl_tex_lookup(const sgl_context *ctx, GLuint name)
+{
+    const name_entry *e = name ? find(ctx->tex.names, name) : NULL;
+    return e ? e->obj : NULL;
+}
+
+sgl_texture_object *sgl_tex_lookup_target(const sgl_context *ctx, GLuint name, int target)
+{
+    if (name == 0)
+        return ctx->tex.default_object[target];
+    sgl_texture_object *o = sgl_tex_lookup(ctx, name);
+    return o && o->target == target_enum[target] ? o : NULL;
+}
+
+/* glBindTexture on unit `unit`. */
+static GLenum bind_unit(sgl_context *ctx, unsigned unit, int target, GLuint name)
+{
+    sgl_tex_unit *u = &ctx->tex.unit[unit];
+    sgl_texture_object *o;
+    if (name == 0) {
+        o = ctx->tex.default_object[target];
+    } else {
+        struct sgl_tex_names *t = ctx->tex.names;
+        name_entry *e = find(t, name);
+        if (e && e->obj) {
+            if (e->obj->target != target_enum[target])
+                return GL_INVALID_OPERATION;
+            o = e->obj;
+        } else {
+            /* First bind of a generated or never generated name creates the object. */
+            o = object_new(name, target_enum[target]);
+            if (!o)
+                return GL_OUT_OF_MEMORY;
+            if (e) {
+                e->obj = o;
+            } else {
+                if (!reserve(t, 1)) {
+                    object_free(o);
+                    return GL_OUT_OF_MEMORY;
+                }
+                insert(t, name, o);
+            }
+        }
+    }
+    if (u->bound[target] != o) {
+        u->bound[target] = o;
+        ctx->dirty |= SGL_DIRTY_TEXTURE | SGL_DIRTY_RASTER;
+    }
+    return GL_NO_ERROR;
+}
+
+GLenum sgl_tex_bind(sgl_context *ctx, int target, GLuint name)
+{
+    return bind_unit(ctx, ctx->active_texture, target, name);
+}
+
+void sgl_tex_delete(sgl_context *ctx, GLsizei n, const GLuint *names)
+{
+    struct sgl_tex_names *t = ctx->tex.names;
+    for (GLsizei k = 0; k < n; k++) {
+        GLuint name = names[k];
+        if (name == 0)
+            continue; /* silently ignored (spec 3.8.12) */
+        size_t i = lower_bound(t, name);
+        if (i == t->count || t->e[i].name != name)
+            continue;
+        sgl_texture_object *o = t->e[i].obj;
+        if (o) {
+            /* Spec 3.8.12: a deleted bound texture reverts every unit to the default. */
+            for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
+                for (int tg = 0; tg < SGL_TEX_TARGETS; tg++)
+                    if (ctx->tex.unit[u].bound[tg] == o)
+                        ctx->tex.unit[u].bound[tg] = ctx->tex.default_object[tg];
+            object_free(o);
+            ctx->dirty |= SGL_DIRTY_TEXTURE | SGL_DIRTY_RASTER;
+        }
+        memmove(t->e + i, t->e + i + 1, (t->count - i - 1) * sizeof *t->e);
+        t->count--;
+    }
+}
+
+/* ---- Context state ------------------------------------------------------------------------- */
+
+bool sgl_tex_alloc(sgl_context *ctx)
+{
+    ctx->tex.names = sgl_calloc(1, sizeof *ctx->tex.names);
+    if (!ctx->tex.names)
+        return false;
+    for (int t = 0; t < SGL_TEX_TARGETS; t++) {
+        ctx->tex.default_object[t] = object_new(0, target_enum[t]);
+        if (!ctx->tex.default_object[t])
+            return false; /* sgl_tex_free releases what was allocated */
+    }
+    return true;
+}
+
+void sgl_tex_free(sgl_context *ctx)
+{
+    struct sgl_tex_names *t = ctx->tex.names;
+    if (t) {
+        for (size_t i = 0; i < t->count; i++)
+            object_free(t->e[i].obj);
+        sgl_free(t->e);
+        sgl_free(t);
+        ctx->tex.names = NULL;
+    }
+    for (int tg = 0; tg < SGL_TEX_TARGETS; tg++) {
+        object_free(ctx->tex.default_object[tg]);
+        ctx->tex.default_object[tg] = NULL;
+    }
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
+        for (int tg = 0; tg < SGL_TEX_TARGETS; tg++)
+            ctx->tex.unit[u].bound[tg] = NULL;
+    memset(ctx->tex.active, 0, sizeof ctx->tex.active);
+    ctx->tex.active_mask = 0;
+}
+
+static void set4(float v[4], float a, float b, float c, float d)
+{
+    v[0] = a;
+    v[1] = b;
+    v[2] = c;
+    v[3] = d;
+}
+
+void sgl_tex_state_init(sgl_context *ctx)
+{
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
+        sgl_tex_unit *t = &ctx->tex.unit[u];
+        for (int tg = 0; tg < SGL_TEX_TARGETS; tg++)
+            t->bound[tg] = ctx->tex.default_object[tg];
+        t->env_mode = GL_MODULATE;
+        set4(t->env_color, 0, 0, 0, 0);
+        t->lod_bias = 0;
+        sgl_tex_combine *c = &t->combine;
+        c->mode_rgb = c->mode_alpha = GL_MODULATE;
+        c->source_rgb[0] = c->source_alpha[0] = GL_TEXTURE;
+        c->source_rgb[1] = c->source_alpha[1] = GL_PREVIOUS;
+        c->source_rgb[2] = c->source_alpha[2] = GL_CONSTANT;
+        c->operand_rgb[0] = c->operand_rgb[1] = GL_SRC_COLOR;
+        c->operand_rgb[2] = GL_SRC_ALPHA;
+        c->operand_alpha[0] = c->operand_alpha[1] = c->operand_alpha[2] = GL_SRC_ALPHA;
+        c->scale_rgb = c->scale_alpha = 1.0f;
+        for (int i = 0; i < 4; i++) {
+            sgl_texgen *g = &t->gen[i];
+            g->mode = GL_EYE_LINEAR;
+            set4(g->object_plane, i == 0, i == 1, 0, 0);
+            set4(g->eye_plane, i == 0, i == 1, 0, 0);
+        }
+        ctx->tex.active[u] = NULL;
+    }
+    ctx->tex.active_mask = 0;
+}
+
+/* ---- Formats ------------------------------------------------------------------------------- */
+
+/* Bits per component kept, r g b a l i d. Components of more than 8 bits are stored in 8 (the
+ * RGBA8 texel store of texture.h), and their size reads back as 8. Fewer than 8 bits: llvmpipe
+ * quantizes RGBA4, RGBA2 (stored as 4444), RGB4, RGB5, RGB5_A1, R3_G3_B2, RGB10_A2 (alpha 2
+ * bits) and LUMINANCE4_ALPHA4, and keeps 8 bits for ALPHA4, LUMINANCE4, INTENSITY4 and
+ * LUMINANCE6_ALPHA2 (measured on Mesa 22.3.6 with glGetTexImage and
+ * GL_TEXTURE_*_SIZE): the same here, so sampled colours match. */
+static const struct format_row {
+    GLenum internal;
+    sgl_tex_format f;
+} formats[] = {
+    { 1, { GL_LUMINANCE, { 0, 0, 0, 0, 8, 0, 0 } } },
+    { 2, { GL_LUMINANCE_ALPHA, { 0, 0, 0, 8, 8, 0, 0 } } },
+    { 3, { GL_RGB, { 8, 8, 8, 0, 0, 0, 0 } } },
+    { 4, { GL_RGBA, { 8, 8, 8, 8, 0, 0, 0 } } },
+    { GL_ALPHA, { GL_ALPHA, { 0, 0, 0, 8, 0, 0, 0 } } },
+    { GL_ALPHA4, { GL_ALPHA, { 0, 0, 0, 8, 0, 0, 0 } } },
+    { GL_ALPHA8, { GL_ALPHA, { 0, 0, 0, 8, 0, 0, 0 } } },
+    { GL_ALPHA12, { GL_ALPHA, { 0, 0, 0, 8, 0, 0, 0 } } },
+    { GL_ALPHA16, { GL_ALPHA, { 0, 0, 0, 8, 0, 0, 0 } } },
+    { GL_LUMINANCE, { GL_LUMINANCE, { 0, 0, 0, 0, 8, 0, 0 } } },
+    { GL_LUMINANCE4, { GL_LUMINANCE, { 0, 0, 0, 0, 8, 0, 0 } } },
+    { GL_LUMINANCE8, { GL_LUMINANCE, { 0, 0, 0, 0, 8, 0, 0 } } },
+    { GL_LUMINANCE12, { GL_LUMINANCE, { 0, 0, 0, 0, 8, 0, 0 } } },
+    { GL_LUMINANCE16, { GL_LUMINANCE, { 0, 0, 0, 0, 8, 0, 0 } } },
+    { GL_LUMINANCE_ALPHA, { GL_LUMINANCE_ALPHA, { 0, 0, 0, 8, 8, 0, 0 } } },
+    { GL_LUMINANCE4_ALPHA4, { GL_LUMINANCE_ALPHA, { 0, 0, 0, 4, 4, 0, 0 } } },
+    { GL_LUMINANCE6_ALPHA2, { GL_LUMINANCE_ALPHA, { 0, 0, 0, 8, 8, 0, 0 } } },
+    { GL_LUMINANCE8_ALPHA8, { GL_LUMINANCE_ALPHA, { 0, 0, 0, 8, 8, 0, 0 } } },
+    { GL_LUMINANCE12_ALPHA4, { GL_LUMINANCE_ALPHA, { 0, 0, 0, 8, 8, 0, 0 } } },
+    { GL_LUMINANCE12_ALPHA12, { GL_LUMINANCE_ALPHA, { 0, 0, 0, 8, 8, 0, 0 } } },
+    { GL_LUMINANCE16_ALPHA16, { GL_LUMINANCE_ALPHA, { 0, 0, 0, 8, 8, 0, 0 } } },
+    { GL_INTENSITY, { GL_INTENSITY, { 0, 0, 0, 0, 0, 8, 0 } } },
+    { GL_INTENSITY4, { GL_INTENSITY, { 0, 0, 0, 0, 0, 8, 0 } } },
+    { GL_INTENSITY8, { GL_INTENSITY, { 0, 0, 0, 0, 0, 8, 0 } } },
+    { GL_INTENSITY12, { GL_INTENSITY, { 0, 0, 0, 0, 0, 8, 0 } } },
+    { GL_INTENSITY16, { GL_INTENSITY, { 0, 0, 0, 0, 0, 8, 0 } } },
+    { GL_RGB, { GL_RGB, { 8, 8, 8, 0, 0, 0, 0 } } },
+    { GL_R3_G3_B2, { GL_RGB, { 3, 3, 2, 0, 0, 0, 0 } } },
+    { GL_RGB4, { GL_RGB, { 4, 4, 4, 0, 0, 0, 0 } } },
+    { GL_RGB5, { GL_RGB, { 5, 5, 5, 0, 0, 0, 0 } } },
+    { GL_RGB8, { GL_RGB, { 8, 8, 8, 0, 0, 0, 0 } } },
+    { GL_RGB10, { GL_RGB, { 8, 8, 8, 0, 0, 0, 0 } } },
+    { GL_RGB12, { GL_RGB, { 8, 8, 8, 0, 0, 0, 0 } } },
+    { GL_RGB16, { GL_RGB, { 8, 8, 8, 0, 0, 0, 0 } } },
+    { GL_RGBA, { GL_RGBA, { 8, 8, 8, 8, 0, 0, 0 } } },
+    { GL_RGBA2, { GL_RGBA, { 4, 4, 4, 4, 0, 0, 0 } } },
+    { GL_RGBA4, { GL_RGBA, { 4, 4, 4, 4, 0, 0, 0 } } },
+    { GL_RGB5_A1, { GL_RGBA, { 5, 5, 5, 1, 0, 0, 0 } } },
+    { GL_RGBA8, { GL_RGBA, { 8, 8, 8, 8, 0, 0, 0 } } },
+    { GL_RGB10_A2, { GL_RGBA, { 8, 8, 8, 2, 0, 0, 0 } } },
+    { GL_RGBA12, { GL_RGBA, { 8, 8, 8, 8, 0, 0, 0 } } },
+    { GL_RGBA16, { GL_RGBA, { 8, 8, 8, 8, 0, 0, 0 } } },
+    /* Depth: stored as float, quantized to the bits Mesa keeps (unsized: 24). */
+    { GL_DEPTH_COMPONENT, { GL_DEPTH_COMPONENT, { 0, 0, 0, 0, 0, 0, 24 } } },
+    { GL_DEPTH_COMPONENT16, { GL_DEPTH_COMPONENT, { 0, 0, 0, 0, 0, 0, 16 } } },
+    { GL_DEPTH_COMPONENT24, { GL_DEPTH_COMPONENT, { 0, 0, 0, 0, 0, 0, 24 } } },
+    { GL_DEPTH_COMPONENT32, { GL_DEPTH_COMPONENT, { 0, 0, 0, 0, 0, 0, 32 } } },
+};
+
+bool sgl_tex_format_lookup(GLenum internal_format, sgl_tex_format *out)
+{
+    for (size_t i = 0; i < sizeof formats / sizeof formats[0]; i++) {
+        if (formats[i].internal == internal_format) {
+            *out = formats[i].f;
+            return true;
+        }
+    }
+    return false;
+}
+
+/* ---- Images -------------------------------------------------------------------------------- */
+
+static float clamp01(float x)
+{
+    return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; /* NaN -> 0 */
+}
+
+/* A [0,1] value kept in `bits` bits (round to nearest), expanded to 8 bits by bit replication,
+ * which is how a UNORM value of fewer bits reads back as 8 bits in Mesa (5 bits: v << 3 | v >> 2;
+ * 1 bit: 0 or 255). */
+static uint8_t quantize(float x, int bits)
+{
+    x = clamp01(x);
+    if (bits >= 8)
+        return (uint8_t)(x * 255.0f + 0.5f);
+    unsigned max = (1u << bits) - 1u;
+    unsigned q = (unsigned)(x * (float)max + 0.5f);
+    unsigned out = 0;
+    for (int shift = 8 - bits; shift > -bits; shift -= bits)
+        out |= shift >= 0 ? q << shift : q >> -shift;
+    return (uint8_t)out;
+}
+
+static float quantize_depth(float d, int bits)
+{
+    d = clamp01(d);
+    if (bits >= 32)
+        return d; /* float storage is the finest we have */
+    /* Computed in double: 2^24 - 1 steps are beyond float's 24-bit mantissa near 1. */
+    double max = (double)((1u << bits) - 1u);
+    return (float)(floor((double)d * max + 0.5) / max);
+}
+
+/* One texel from float RGBA, expanded per base format (texture.h) and quantized. */
+static void store_texel(uint8_t *t, const float *c, const sgl_tex_format *f)
+{
+    switch (f->base) {
+    case GL_ALPHA:
+        t[0] = t[1] = t[2] = 0;
+        t[3] = quantize(c[3], f->bits[3]);
+        break;
+    case GL_LUMINANCE: /* L takes R (spec table 3.15) */
+        t[0] = t[1] = t[2] = quantize(c[0], f->bits[4]);
+        t[3] = 255;
+        break;
+    case GL_LUMINANCE_ALPHA:
+        t[0] = t[1] = t[2] = quantize(c[0], f->bits[4]);
+        t[3] = quantize(c[3], f->bits[3]);
+        break;
+    case GL_INTENSITY:
+        t[0] = t[1] = t[2] = t[3] = quantize(c[0], f->bits[5]);
+        break;
+    case GL_RGB:
+        for (int k = 0; k < 3; k++)
+            t[k] = quantize(c[k], f->bits[k]);
+        t[3] = 255;
+        break;
+    default: /* GL_RGBA */
+        for (int k = 0; k < 4; k++)
+            t[k] = quantize(c[k], f->bits[k]);
+        break;
+    }
+}
+
+void sgl_tex_image_free(sgl_tex_image *img)
+{
+    sgl_free(img->texels);
+    sgl_free(img->depth);
+    memset(img, 0, sizeof *img);
+}
+
+/* Texels of the stored rows (border included). */
+static size_t image_texels(const sgl_tex_image *img)
+{
+    return (size_t)(img->width + 2 * img->border) * (size_t)(img->height + 2 * img->border);
+}
+
+bool sgl_tex_image_define(sgl_tex_image *img, GLenum internal_format, int width, int height,
+                          int border, const float *src)
+{
+    sgl_tex_format f;
+    bool ok = sgl_tex_format_lookup(internal_format, &f);
+    assert(ok && width >= 0 && height >= 0 && (border == 0 || border == 1));
+    (void)ok;
+    if (width == 0 || height == 0) {
+        /* A zero-sized image is the same as none (spec 3.8.1); its format is still recorded. */
+        sgl_tex_image_free(img);
+        img->internal_format = internal_format;
+        img->base_format = f.base;
+        img->border = border;
+        return true;
+    }
+    sgl_tex_image n = { .width = width, .height = height, .border = border,
+                        .internal_format = internal_format, .base_format = f.base };
+    size_t count = image_texels(&n);
+    if (f.base == GL_DEPTH_COMPONENT) {
+        n.depth = sgl_calloc(count, sizeof *n.depth);
+        if (!n.depth)
+            return false;
+        for (size_t i = 0; src && i < count; i++)
+            n.depth[i] = quantize_depth(src[i], f.bits[6]);
+    } else {
+        n.texels = sgl_calloc(count, 4);
+        if (!n.texels)
+            return false;
+        for (size_t i = 0; i < count; i++)
+            store_texel(n.texels + 4 * i, src ? src + 4 * i : (const float[4]){ 0, 0, 0, 0 }, &f);
+    }
+    sgl_tex_image_free(img);
+    *img = n;
+    return true;
+}
+
+void sgl_tex_image_sub(sgl_tex_image *img, int x, int y, int w, int h, const float *src)
+{
+    sgl_tex_format f;
+    bool ok = sgl_tex_format_lookup(img->internal_format, &f);
+    assert(ok && x >= -img->border && y >= -img->border &&
+           x + w <= img->width + img->border && y + h <= img->height + img->border);
+    (void)ok;
+    int stride = img->width + 2 * img->border;
+    for (int j = 0; j < h; j++) {
+        size_t row = (size_t)(y + j + img->border) * (size_t)stride + (size_t)(x + img->border);
+        for (int i = 0; i < w; i++) {
+            size_t k = (size_t)j * (size_t)w + (size_t)i;
+            if (img->depth)
+                img->depth[row + (size_t)i] = quantize_depth(src[k], f.bits[6]);
+            else
+                store_texel(img->texels + 4 * (row + (size_t)i), src + 4 * k, &f);
+        }
+    }
+}
+
+void sgl_tex_image_read(const sgl_tex_image *img, float *out)
+{
+    size_t count = image_texels(img);
+    if (img->depth) {
+        memcpy(out, img->depth, count * sizeof *out);
+        return;
+    }
+    for (size_t i = 0; i < count; i++) {
+        const uint8_t *t = img->texels + 4 * i;
+        float *o = out + 4 * i;
+        for (int k = 0; k < 4; k++)
+            o[k] = (float)t[k] / 255.0f;
+        switch (img->base_format) {
+        case GL_ALPHA: break; /* (0, 0, 0, A) as stored */
+        case GL_LUMINANCE: case GL_INTENSITY: o[1] = o[2] = 0; o[3] = 1; break;
+        case GL_LUMINANCE_ALPHA: o[1] = o[2] = 0; break;
+        case GL_RGB: o[3] = 1; break;
+        default: break;
+        }
+    }
+}
+
+/* ---- Mipmap generation --------------------------------------------------------------------- */
+
+/* Mesa 22.3.6 (llvmpipe and softpipe alike) generates each level by a bilinear blit of the
+ * previous one: destination texel i samples the source at texel coordinate
+ * (i + 1/2) * src / dst - 1/2 in each dimension, clamped to the edge. For even sizes that is the
+ * 2x2 box filter of the spec's recommendation; for odd (NPOT) sizes the weights are 1/3, 2/3
+ * and the like (measured: a 7-texel 1D level gives 3 texels weighted 1/3:2/3, 1, 2/3:1/3).
+ * Colour texels are filtered the way llvmpipe's 8-bit linear filter does it, which reproduces
+ * Mesa's levels exactly on the cases measured (even and odd sizes, every level): the weight in
+ * 1/256 steps, rounded to nearest, and each lerp a + ((b - a) w + 128) >> 8 with an arithmetic
+ * (flooring) shift, first along s on both rows, then along t. Depth levels are filtered in
+ * float. */
+typedef struct tap {
+    int i0, i1;
+    float f;  /* weight of i1 */
+    int w8;   /* the same in 1/256 steps */
+} tap;
+
+static tap make_tap(int i, int src, int dst)
+{
+    float s = ((float)i + 0.5f) * (float)src / (float)dst - 0.5f;
+    float fl = floorf(s);
+    tap t = { (int)fl, (int)fl + 1, s - fl, 0 };
+    t.w8 = (int)lrintf(t.f * 256.0f);
+    if (t.i0 < 0) t.i0 = 0;
+    if (t.i1 < 0) t.i1 = 0;
+    if (t.i0 > src - 1) t.i0 = src - 1;
+    if (t.i1 > src - 1) t.i1 = src - 1;
+    return t;
+}
+
+/* llvmpipe's 8-bit lerp (above); the result stays in [min(a, b), max(a, b)]. Shifting a
+ * negative value right is implementation-defined in C, so the floor is spelt out. */
+static int lerp8(int a, int b, int w8)
+{
+    int p = (b - a) * w8 + 128;
+    return a + (p >= 0 ? p >> 8 : -((-p + 255) >> 8));
+}
+
+/* Channel values of a texel as float: c[0..3] for colour, c[0] for depth. */
+static void fetch(const sgl_tex_image *img, int i, int j, float *c)
+{
+    size_t k = (size_t)(j + img->border) * (size_t)(img->width + 2 * img->border) +
+               (size_t)(i + img->border);
+    if (img->depth) {
+        c[0] = img->depth[k];
+        return;
+    }
+    for (int n = 0; n < 4; n++)
+        c[n] = img->texels[4 * k + n];
+}
+
+/* Build level dst (size w x h) from level src; false on OOM. */
+static bool downsample(const sgl_tex_image *src, sgl_tex_image *dst, int w, int h)
+{
+    bool depth = src->depth != NULL;
+    int bd = src->border;
+    size_t stride = (size_t)(w + 2 * bd);
+    size_t count = stride * (size_t)(h + 2 * bd);
+    sgl_tex_image n = { .width = w, .height = h, .border = bd,
+                        .internal_format = src->internal_format, .base_format = src->base_format };
+    if (depth)
+        n.depth = sgl_calloc(count, sizeof *n.depth);
+    else
+        n.texels = sgl_calloc(count, 4);
+    if (!n.depth && !n.texels)
+        return false;
+    for (int j = 0; j < h; j++) {
+        tap tj = make_tap(j, src->height, h);
+        for (int i = 0; i < w; i++) {
+            tap ti = make_tap(i, src->width, w);
+            float a[4], b[4], c[4], d[4];
+            fetch(src, ti.i0, tj.i0, a);
+            fetch(src, ti.i1, tj.i0, b);
+            fetch(src, ti.i0, tj.i1, c);
+            fetch(src, ti.i1, tj.i1, d);
+            int nc = depth ? 1 : 4;
+            for (int k = 0; k < nc; k++) {
+                size_t o = (size_t)(j + bd) * stride + (size_t)(i + bd);
+                if (depth) {
+                    float lo = a[k] + (b[k] - a[k]) * ti.f;
+                    float hi = c[k] + (d[k] - c[k]) * ti.f;
+                    n.depth[o] = lo + (hi - lo) * tj.f;
+                } else {
+                    int lo = lerp8((int)a[k], (int)b[k], ti.w8);
+                    int hi = lerp8((int)c[k], (int)d[k], ti.w8);
+                    n.texels[4 * o + (size_t)k] = (uint8_t)lerp8(lo, hi, tj.w8);
+                }
+            }
+        }
+    }
+    sgl_tex_image_free(dst);
+    *dst = n;
+    return true;
+}
+
+bool sgl_tex_generate_mipmap(sgl_texture_object *obj)
+{
+    int base = obj->base_level;
+    if (base >= SGL_MAX_TEXTURE_LEVELS || obj->level[base].width == 0)
+        return true;
+    /* Spec 3.8.8: levels base+1 .. q, q = min(p, max_level), each half (floor) of the one
+     * before in every dimension, at least 1. 1D images have height 1 throughout. */
+    for (int l = base + 1; l < SGL_MAX_TEXTURE_LEVELS && l <= obj->max_level; l++) {
+        const sgl_tex_image *s = &obj->level[l - 1];
+        if (s->width == 1 && s->height == 1)
+            break;
+        int w = s->width > 1 ? s->width / 2 : 1;
+        int h = s->height > 1 ? s->height / 2 : 1;
+        if (!downsample(s, &obj->level[l], w, h))
+            return false; /* the levels built so far are consistent and kept */
+    }
+    sgl_tex_object_validate(obj);
+    return true;
+}
+
+/* ---- Completeness -------------------------------------------------------------------------- */
+
+static bool mipmapped(GLenum min_filter)
+{
+    return min_filter != GL_NEAREST && min_filter != GL_LINEAR;
+}
+
+void sgl_tex_object_validate(sgl_texture_object *obj)
+{
+    int base = obj->base_level;
+    obj->complete = false;
+    obj->last_level = base;
+    if (base >= SGL_MAX_TEXTURE_LEVELS || base > obj->max_level)
+        return;
+    const sgl_tex_image *b = &obj->level[base];
+    if (b->width == 0 || b->height == 0)
+        return;
+    int size = b->width > b->height ? b->width : b->height;
+    int p = base;
+    while (size > 1) {
+        size /= 2;
+        p++;
+    }
+    int q = p < obj->max_level ? p : obj->max_level;
+    if (q > SGL_MAX_TEXTURE_LEVELS - 1)
+        q = SGL_MAX_TEXTURE_LEVELS - 1; /* p never exceeds it: sizes are at most 4096 */
+    if (!mipmapped(obj->min_filter)) {
+        obj->complete = true;
+        return;
+    }
+    /* Spec 3.8.10: levels base..q present, each half the size of the one before (floor, at
+     * least 1), with the base level's internal format and border. */
+    int w = b->width, h = b->height;
+    for (int l = base + 1; l <= q; l++) {
+        w = w > 1 ? w / 2 : 1;
+        h = h > 1 ? h / 2 : 1;
+        const sgl_tex_image *m = &obj->level[l];
+        if (m->width != w || m->height != h || m->border != b->border ||
+            m->internal_format != b->internal_format)
+            return;
+    }
+    obj->complete = true;
+    obj->last_level = q;
+}
+
+void sgl_tex_validate(sgl_context *ctx)
+{
+    ctx->tex.active_mask = 0;
+    for (unsigned u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
+        sgl_texture_object *o = NULL;
+        if (sgl_enable_extra_unit_get(ctx, GL_TEXTURE_2D, u))
+            o = ctx->tex.unit[u].bound[SGL_TEX_2D];
+        else if (sgl_enable_extra_unit_get(ctx, GL_TEXTURE_1D, u))
+            o = ctx->tex.unit[u].bound[SGL_TEX_1D];
+        if (o)
+            sgl_tex_object_validate(o);
+        /* Spec 3.8.16: an incomplete texture on an enabled unit is as if the unit were off. */
+        ctx->tex.active[u] = o && o->complete ? o : NULL;
+        if (ctx->tex.active[u])
+            ctx->tex.active_mask |= 1u << u;
+    }
+}
+
+/* ---- glGet, glPushAttrib ------------------------------------------------------------------- */
+
+int sgl_tex_get(const sgl_context *ctx, GLenum pname, double *v, bool *is_float)
+{
+    const sgl_tex_unit *u = &ctx->tex.unit[ctx->active_texture];
+    *is_float = false;
+    switch (pname) {
+    case GL_TEXTURE_BINDING_1D: v[0] = u->bound[SGL_TEX_1D]->name; return 1;
+    case GL_TEXTURE_BINDING_2D: v[0] = u->bound[SGL_TEX_2D]->name; return 1;
+    /* Mesa reports 16 as well. */
+    case GL_MAX_TEXTURE_LOD_BIAS: *is_float = true; v[0] = SGL_MAX_TEXTURE_LOD_BIAS; return 1;
+    default: return 0;
+    }
+}
+
+static void params_save(const sgl_texture_object *o, sgl_tex_params *p)
+{
+    p->min_filter = o->min_filter;
+    p->mag_filter = o->mag_filter;
+    p->wrap_s = o->wrap_s;
+    p->wrap_t = o->wrap_t;
+    p->wrap_r = o->wrap_r;
+    memcpy(p->border_color, o->border_color, sizeof p->border_color);
+    p->min_lod = o->min_lod;
+    p->max_lod = o->max_lod;
+    p->base_level = o->base_level;
+    p->max_level = o->max_level;
+    p->priority = o->priority;
+    p->generate_mipmap = o->generate_mipmap;
+    p->compare_mode = o->compare_mode;
+    p->compare_func = o->compare_func;
+    p->depth_mode = o->depth_mode;
+}
+
+static void params_restore(sgl_texture_object *o, const sgl_tex_params *p)
+{
+    o->min_filter = p->min_filter;
+    o->mag_filter = p->mag_filter;
+    o->wrap_s = p->wrap_s;
+    o->wrap_t = p->wrap_t;
+    o->wrap_r = p->wrap_r;
+    memcpy(o->border_color, p->border_color, sizeof p->border_color);
+    o->min_lod = p->min_lod;
+    o->max_lod = p->max_lod;
+    o->base_level = p->base_level;
+    o->max_level = p->max_level;
+    o->priority = p->priority;
+    o->generate_mipmap = p->generate_mipmap;
+    o->compare_mode = p->compare_mode;
+    o->compare_func = p->compare_func;
+    o->depth_mode = p->depth_mode;
+    sgl_tex_object_validate(o);
+}
+
+void sgl_tex_attrib_save(const sgl_context *ctx, sgl_tex_attrib *out)
+{
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
+        const sgl_tex_unit *t = &ctx->tex.unit[u];
+        for (int tg = 0; tg < SGL_TEX_TARGETS; tg++) {
+            out->unit[u].name[tg] = t->bound[tg]->name;
+            params_save(t->bound[tg], &out->unit[u].params[tg]);
+        }
+        out->unit[u].env_mode = t->env_mode;
+        memcpy(out->unit[u].env_color, t->env_color, sizeof t->env_color);
+        out->unit[u].lod_bias = t->lod_bias;
+        out->unit[u].combine = t->combine;
+        memcpy(out->unit[u].gen, t->gen, sizeof t->gen);
+    }
+}
+
+bool sgl_tex_attrib_restore(sgl_context *ctx, const sgl_tex_attrib *in)
+{
+    bool ok = true;
+    for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++) {
+        sgl_tex_unit *t = &ctx->tex.unit[u];
+        for (int tg = 0; tg < SGL_TEX_TARGETS; tg++) {
+            /* Restored as glBindTexture would: a texture deleted since the push is created
+             * anew under its name (as Mesa does), then given the saved parameters. When that
+             * fails (memory, or the name now has the other target) the unit keeps the default
+             * object. */
+            GLenum e = bind_unit(ctx, (unsigned)u, tg, in->unit[u].name[tg]);
+            if (e != GL_NO_ERROR) {
+                ok = ok && e != GL_OUT_OF_MEMORY;
+                t->bound[tg] = ctx->tex.default_object[tg];
+            }
+            params_restore(t->bound[tg], &in->unit[u].params[tg]);
+        }
+        t->env_mode = in->unit[u].env_mode;
+        memcpy(t->env_color, in->unit[u].env_color, sizeof t->env_color);
+        t->lod_bias = in->unit[u].lod_bias;
+        t->combine = in->unit[u].combine;
+        memcpy(t->gen, in->unit[u].gen, sizeof t->gen);
+    }
+    ctx->dirty |= SGL_DIRTY_TEXTURE | SGL_DIRTY_RASTER;
+    return ok;
+}

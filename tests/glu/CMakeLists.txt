@@ -1,0 +1,118 @@
+# tests/glu - GLU tests. Each program is built against softgl + softgl-glu and against Mesa's
+# OSMesa + libGLU (-lOSMesa -lGLU only, Mesa's headers), and the two are compared:
+#   glu.header         include/GL/glu.h: every GLU_* value and prototype equals Mesa's GLU 9.0
+#   glu.quadric_geometry  this GLU and Mesa's GLU, both drawing through Mesa in GL_FEEDBACK mode,
+#                      emit the same primitives, vertices, normals and texture coordinates
+#   glu.<program>      programs printing numbers (projection, scaled images, hit records): the
+#                      softgl build's output must equal the Mesa build's (glu_compare)
+#   glu.image.<scene>  image scenes in scenes/, compared like tests/image's
+find_library(GLU_TEST_OSMESA OSMesa)
+find_library(GLU_TEST_MESA_GLU GLU)
+find_program(GLU_TEST_SH sh)
+if(NOT GLU_TEST_OSMESA OR NOT GLU_TEST_MESA_GLU)
+  message(WARNING "tests/glu: Mesa's libOSMesa or libGLU not found (Debian: libosmesa6-dev, "
+                  "libglu1-mesa-dev); GLU tests disabled")
+  return()
+endif()
+set(GLU_TEST_WARN -Wall -Wextra)
+
+# ---- header ----
+add_test(NAME glu.header
+  COMMAND ${GLU_TEST_SH} ${CMAKE_CURRENT_SOURCE_DIR}/check_header.sh ${SOFTGL_INCLUDE_DIR}
+          /usr/include ${CMAKE_C_COMPILER} ${CMAKE_CURRENT_BINARY_DIR}/header)
+set_tests_properties(glu.header PROPERTIES SKIP_RETURN_CODE 77)
+
+# ---- programs compared by output ----
+add_executable(glu_compare glu_compare.c)
+target_compile_definitions(glu_compare PRIVATE _POSIX_C_SOURCE=200809L) # strtok_r
+target_link_libraries(glu_compare PRIVATE m)
+set(GLU_TEST_TARGETS glu_compare)
+
+# Our GLU compiled for Mesa's GL: an include directory holding only our GL/glu.h, so that its
+# #include <GL/gl.h> finds Mesa's.
+configure_file(${SOFTGL_INCLUDE_DIR}/GL/glu.h ${CMAKE_CURRENT_BINARY_DIR}/glu_only/GL/glu.h COPYONLY)
+
+# glu_program(name): <name>_mesa (Mesa headers, -lOSMesa -lGLU) and <name>_softgl (softgl +
+# softgl-glu) from <name>.c.
+function(glu_program name)
+  add_executable(glu_${name}_mesa ${name}.c)
+  set_target_properties(glu_${name}_mesa PROPERTIES INCLUDE_DIRECTORIES "")
+  target_link_libraries(glu_${name}_mesa PRIVATE ${GLU_TEST_OSMESA} ${GLU_TEST_MESA_GLU} m)
+  add_executable(glu_${name}_softgl ${name}.c)
+  target_link_libraries(glu_${name}_softgl PRIVATE softgl_glu m)
+  set(GLU_TEST_TARGETS ${GLU_TEST_TARGETS} glu_${name}_mesa glu_${name}_softgl PARENT_SCOPE)
+endfunction()
+
+# glu_compare_test(test reference candidate tolerance): runs both, compares their output.
+function(glu_compare_test test ref cand tol)
+  add_test(NAME glu.${test}
+    COMMAND ${CMAKE_COMMAND} -DREF=$<TARGET_FILE:${ref}> -DCAND=$<TARGET_FILE:${cand}>
+            -DCOMPARE=$<TARGET_FILE:glu_compare> -DTOL=${tol}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${test}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_compare.cmake)
+  set_tests_properties(glu.${test} PROPERTIES LABELS glu TIMEOUT 120)
+endfunction()
+
+# Quadric geometry through GL feedback: Mesa's GLU on Mesa is the reference for our GLU on
+# Mesa (the same GL, so only GLU differs) and for our GLU on softgl (GLU and feedback together).
+glu_program(quadric_dump)
+add_executable(glu_quadric_dump_ours_on_mesa quadric_dump.c ${SOFTGL_GLU_SOURCES})
+set_target_properties(glu_quadric_dump_ours_on_mesa PROPERTIES
+                      INCLUDE_DIRECTORIES "${CMAKE_CURRENT_BINARY_DIR}/glu_only")
+target_link_libraries(glu_quadric_dump_ours_on_mesa PRIVATE ${GLU_TEST_OSMESA} m)
+list(APPEND GLU_TEST_TARGETS glu_quadric_dump_ours_on_mesa)
+# Window coordinates are about 1000 units, normals and texture coordinates about 1: 1e-5
+# relative is a few float ulps of the former and far below any geometric difference.
+glu_compare_test(quadric_geometry glu_quadric_dump_mesa glu_quadric_dump_ours_on_mesa 1e-5)
+glu_compare_test(quadric_feedback glu_quadric_dump_mesa glu_quadric_dump_softgl 1e-5)
+
+# gluScaleImage bytes must be equal; mipmap levels within 1 (below); matrices and projections to float precision (GL stores its
+# matrices as float); hit records' z to 1e-5 relative (float clipping); strings exactly.
+foreach(p scale_image mipmap_levels project misc pick)
+  glu_program(${p})
+endforeach()
+glu_compare_test(scale_image glu_scale_image_mesa glu_scale_image_softgl 0)
+# Mipmap texels within 1: the 1D builder's rounding differs from Mesa's by one now and then.
+glu_compare_test(mipmap_levels glu_mipmap_levels_mesa glu_mipmap_levels_softgl abs=1)
+glu_compare_test(project glu_project_mesa glu_project_softgl 1e-6)
+glu_compare_test(misc glu_misc_mesa glu_misc_softgl 0)
+glu_compare_test(pick glu_pick_mesa glu_pick_softgl 1e-5)
+
+# ---- image scenes: tests/image's harness, imgcmp and thresholds, with GLU on both sides ----
+if(TARGET imgcmp AND TARGET image_harness_mesa AND TARGET image_harness_softgl)
+  set(GLU_IMAGE_DIR ${PROJECT_SOURCE_DIR}/tests/image)
+  file(GLOB GLU_SCENES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.c)
+  list(SORT GLU_SCENES)
+  foreach(src IN LISTS GLU_SCENES)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(glu_${name}_mesa ${src} $<TARGET_OBJECTS:image_harness_mesa>)
+    set_target_properties(glu_${name}_mesa PROPERTIES INCLUDE_DIRECTORIES "${GLU_IMAGE_DIR}")
+    target_link_libraries(glu_${name}_mesa PRIVATE image_png_io ${GLU_TEST_OSMESA}
+                          ${GLU_TEST_MESA_GLU} m)
+    add_executable(glu_${name}_softgl ${src} $<TARGET_OBJECTS:image_harness_softgl>)
+    target_include_directories(glu_${name}_softgl BEFORE PRIVATE ${SOFTGL_INCLUDE_DIR} ${GLU_IMAGE_DIR})
+    target_link_libraries(glu_${name}_softgl PRIVATE softgl_glu image_png_io m)
+    list(APPEND GLU_TEST_TARGETS glu_${name}_mesa glu_${name}_softgl)
+    add_test(NAME glu.image.${name}
+      COMMAND ${CMAKE_COMMAND} -DNAME=glu_${name}
+              -DMESA=$<TARGET_FILE:glu_${name}_mesa> -DSOFTGL=$<TARGET_FILE:glu_${name}_softgl>
+              -DIMGCMP=$<TARGET_FILE:imgcmp> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name}
+              -DOUT=${CMAKE_BINARY_DIR}/test-output/glu/${name}
+              -P ${GLU_IMAGE_DIR}/run_scene.cmake)
+    set_tests_properties(glu.image.${name} PROPERTIES LABELS "glu;image" TIMEOUT 120)
+  endforeach()
+endif()
+
+foreach(t IN LISTS GLU_TEST_TARGETS)
+  set_target_properties(${t} PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(${t} PRIVATE ${GLU_TEST_WARN})
+endforeach()
+
+# ---- packaging: pkg-config (build tree and install) and find_package(softgl) -> softgl::glu ----
+find_program(GLU_TEST_PKG_CONFIG pkg-config)
+if(GLU_TEST_PKG_CONFIG AND NOT SOFTGL_SANITIZE)
+  add_test(NAME glu.package
+           COMMAND ${GLU_TEST_SH} ${CMAKE_CURRENT_SOURCE_DIR}/package_test.sh ${CMAKE_BINARY_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/package)
+  set_tests_properties(glu.package PROPERTIES LABELS "glu;package" TIMEOUT 300)
+endif()

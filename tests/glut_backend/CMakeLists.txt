@@ -1,0 +1,77 @@
+# GLUT backend tests: the headless backend (frames, scripted keys, virtual clock, bit-identical
+# reruns), command-line and display-mode handling, misuse errors, and the X11 window backend
+# under Xvfb (a real window, synthesized key press, click and resize, screenshots compared with
+# the headless frames and with freeglut + Mesa running the same program). Fonts are compared
+# glyph by glyph with freeglut + Mesa.
+if(NOT TARGET softgl_glut)
+  return()
+endif()
+find_package(PNG REQUIRED)
+
+foreach(p glut_demo glut_args glut_bad glut_fonts glut_state glut_modes)
+  add_executable(${p} ${p}.c)
+  target_link_libraries(${p} PRIVATE softgl_glut)
+endforeach()
+add_executable(glut_pngtool pngtool.c)
+target_link_libraries(glut_pngtool PRIVATE PNG::PNG)
+set(xclose_arg "")
+if(SOFTGL_GLUT_HAVE_X11)
+  find_package(X11 REQUIRED)
+  add_executable(glut_xclose xclose.c)
+  target_link_libraries(glut_xclose PRIVATE X11::X11)
+  set(xclose_arg $<TARGET_FILE:glut_xclose>)
+endif()
+
+# The same programs against freeglut + Mesa's libGL (system headers, not ours), when installed:
+# the reference behaviour the window test compares with.
+find_library(SGL_FREEGLUT_LIB glut)
+find_library(SGL_SYSTEM_GL_LIB GL)
+find_path(SGL_FREEGLUT_INCLUDE GL/freeglut.h PATHS /usr/include NO_DEFAULT_PATH)
+set(freeglut_args "")
+set(freeglut_modes "")
+set(freeglut_argsprog "")
+if(SGL_FREEGLUT_LIB AND SGL_SYSTEM_GL_LIB AND SGL_FREEGLUT_INCLUDE)
+  foreach(p glut_demo glut_fonts glut_modes glut_args)
+    add_executable(${p}_freeglut ${p}.c)
+    target_include_directories(${p}_freeglut PRIVATE ${SGL_FREEGLUT_INCLUDE})
+    target_link_libraries(${p}_freeglut PRIVATE ${SGL_FREEGLUT_LIB} ${SGL_SYSTEM_GL_LIB})
+  endforeach()
+  set(freeglut_args $<TARGET_FILE:glut_demo_freeglut> $<TARGET_FILE:glut_fonts_freeglut>)
+  set(freeglut_modes $<TARGET_FILE:glut_modes_freeglut>)
+  set(freeglut_argsprog $<TARGET_FILE:glut_args_freeglut>)
+endif()
+
+set(dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME glut_backend.headless COMMAND sh ${dir}/headless_test.sh $<TARGET_FILE:glut_demo>
+         $<TARGET_FILE:glut_args> $<TARGET_FILE:glut_pngtool> ${dir} ${work}/headless
+         $<TARGET_FILE:glut_state>)
+add_test(NAME glut_backend.misuse COMMAND sh ${dir}/misuse_test.sh $<TARGET_FILE:glut_bad> ${work}/misuse)
+if(SOFTGL_GLUT_HAVE_X11)
+  add_test(NAME glut_backend.x11 COMMAND sh ${dir}/x11_test.sh $<TARGET_FILE:glut_demo>
+           $<TARGET_FILE:glut_pngtool> $<TARGET_FILE:glut_xclose> ${work}/x11 ${freeglut_args})
+  set_tests_properties(glut_backend.x11 PROPERTIES LABELS glut_backend SKIP_RETURN_CODE 77
+                       TIMEOUT 120)
+endif()
+add_test(NAME glut_backend.fonts COMMAND sh ${dir}/fonts_test.sh $<TARGET_FILE:glut_fonts>
+         $<TARGET_FILE:glut_pngtool> ${dir} ${work}/fonts ${freeglut_args})
+add_test(NAME glut_backend.headers COMMAND sh ${dir}/header_test.sh ${SOFTGL_INCLUDE_DIR}
+         ${CMAKE_C_COMPILER} ${work}/headers)
+# glutInitDisplayString and the init-time glutGet answers: the same output as freeglut
+add_test(NAME glut_backend.modes COMMAND sh ${dir}/compare_test.sh $<TARGET_FILE:glut_modes>
+         "${freeglut_modes}" ${work}/modes)
+# command-line options, buffer sizes per display mode, viewport: the same output as freeglut
+add_test(NAME glut_backend.args COMMAND sh ${dir}/compare_test.sh $<TARGET_FILE:glut_args>
+         "${freeglut_argsprog}" ${work}/args -geometry 200x100+10+20 foo -iconic -display
+         @DISPLAY@ bar -gldebug -direct -sync)
+add_test(NAME glut_backend.font_data COMMAND sh ${dir}/font_data_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(glut_backend.headless glut_backend.misuse glut_backend.fonts
+                     glut_backend.font_data glut_backend.headers glut_backend.modes
+                     glut_backend.args PROPERTIES
+                     LABELS glut_backend SKIP_RETURN_CODE 77 TIMEOUT 120)
+if(NOT SOFTGL_SANITIZE) # the program is built by plain cc, without the sanitizer runtime
+  add_test(NAME glut_backend.package COMMAND sh ${dir}/package_test.sh ${CMAKE_BINARY_DIR} ${dir}
+           ${work}/package)
+  set_tests_properties(glut_backend.package PROPERTIES LABELS glut_backend SKIP_RETURN_CODE 77
+                       TIMEOUT 300)
+endif()

@@ -1,0 +1,213 @@
+/* pngtool.c - image helper of the GLUT backend tests (libpng):
+ *   pngtool size FILE                 prints "W H"
+ *   pngtool pixel FILE X Y            prints "R G B" of pixel (X, Y), row 0 at the top
+ *   pngtool xwd2png IN.xwd OUT.png    converts an xwd(1) screenshot (ZPixmap, 24/32 bpp,
+ *                                      TrueColor) to an RGB PNG
+ *   pngtool same A.png B.png          exit 0 when both have the same size and RGB pixels, else
+ *                                      prints how many pixels differ and the first one, exit 1
+ *   pngtool glyphs A.ppm B.ppm        compares two glut_fonts outputs cell by cell: prints, per
+ *                                      font, the character codes whose pixels differ, and
+ *                                      whether the glutBitmapString text differs */
+#include <png.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static unsigned char *load(const char *path, unsigned *w, unsigned *h)
+{
+    png_image img;
+    memset(&img, 0, sizeof img);
+    img.version = PNG_IMAGE_VERSION;
+    if (!png_image_begin_read_from_file(&img, path)) {
+        fprintf(stderr, "pngtool: %s: %s\n", path, img.message);
+        exit(2);
+    }
+    img.format = PNG_FORMAT_RGB;
+    unsigned char *px = malloc(PNG_IMAGE_SIZE(img));
+    if (!px || !png_image_finish_read(&img, NULL, px, 0, NULL)) {
+        fprintf(stderr, "pngtool: %s: cannot read pixels\n", path);
+        exit(2);
+    }
+    *w = img.width;
+    *h = img.height;
+    return px;
+}
+
+static uint32_t be32(const unsigned char *p)
+{
+    return (uint32_t)p[0] << 24 | (uint32_t)p[1] << 16 | (uint32_t)p[2] << 8 | p[3];
+}
+
+/* XWD file format 7: a big-endian header of 25 CARD32 fields, the window name, ncolors colour
+ * entries of 12 bytes, then the image as the server laid it out. */
+static int xwd2png(const char *in, const char *out)
+{
+    FILE *f = fopen(in, "rb");
+    if (!f) {
+        perror(in);
+        return 2;
+    }
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    unsigned char *d = malloc((size_t)n);
+    if (!d || fread(d, 1, (size_t)n, f) != (size_t)n || n < 100) {
+        fprintf(stderr, "pngtool: %s: short file\n", in);
+        return 2;
+    }
+    fclose(f);
+    uint32_t hsize = be32(d), version = be32(d + 4), format = be32(d + 8);
+    uint32_t w = be32(d + 16), h = be32(d + 20), byte_order = be32(d + 28);
+    uint32_t bpp = be32(d + 44), bpl = be32(d + 48);
+    uint32_t rmask = be32(d + 56), gmask = be32(d + 60), bmask = be32(d + 64);
+    uint32_t ncolors = be32(d + 76);
+    if (version != 7 || format != 2 || (bpp != 32 && bpp != 24)) {
+        fprintf(stderr, "pngtool: %s: not a 24/32-bit ZPixmap XWD (version %u format %u bpp %u)\n",
+                in, version, format, bpp);
+        return 2;
+    }
+    size_t off = hsize + (size_t)ncolors * 12;
+    if (off + (size_t)bpl * h > (size_t)n) {
+        fprintf(stderr, "pngtool: %s: truncated image\n", in);
+        return 2;
+    }
+    unsigned char *rgb = malloc((size_t)w * h * 3);
+    uint32_t masks[3] = {rmask, gmask, bmask};
+    for (uint32_t y = 0; y < h; y++) {
+        for (uint32_t x = 0; x < w; x++) {
+            const unsigned char *p = d + off + (size_t)y * bpl + (size_t)x * (bpp / 8);
+            uint32_t v = 0;
+            for (uint32_t b = 0; b < bpp / 8; b++)
+                v |= (uint32_t)p[b] << (8 * (byte_order == 0 ? b : bpp / 8 - 1 - b));
+            for (int c = 0; c < 3; c++) {
+                uint32_t m = masks[c], s = 0;
+                while (m && !(m & 1)) {
+                    m >>= 1;
+                    s++;
+                }
+                rgb[((size_t)y * w + x) * 3 + c] = (unsigned char)(((v >> s) & m) * 255 / (m ? m : 1));
+            }
+        }
+    }
+    png_image img;
+    memset(&img, 0, sizeof img);
+    img.version = PNG_IMAGE_VERSION;
+    img.width = w;
+    img.height = h;
+    img.format = PNG_FORMAT_RGB;
+    if (!png_image_write_to_file(&img, out, 0, rgb, 0, NULL)) {
+        fprintf(stderr, "pngtool: %s: %s\n", out, img.message);
+        return 2;
+    }
+    free(rgb);
+    free(d);
+    return 0;
+}
+
+/* a binary PPM as written by glut_fonts (P6, maxval 255, no comments) */
+static unsigned char *load_ppm(const char *path, unsigned *w, unsigned *h)
+{
+    FILE *f = fopen(path, "rb");
+    int maxval;
+    if (!f || fscanf(f, "P6 %u %u %d", w, h, &maxval) != 3 || maxval != 255 || fgetc(f) == EOF) {
+        fprintf(stderr, "pngtool: %s: not a binary PPM\n", path);
+        exit(2);
+    }
+    size_t n = (size_t)*w * *h * 3;
+    unsigned char *px = malloc(n);
+    if (!px || fread(px, 1, n, f) != n) {
+        fprintf(stderr, "pngtool: %s: truncated\n", path);
+        exit(2);
+    }
+    fclose(f);
+    return px;
+}
+
+/* glut_fonts' layout: cell of character c of font f has its origin at GL window coordinates
+ * (20 + 20 (c % 16), 20 + 24 (c / 16) + 400 f); the glyph may reach 4 pixels left/down and 16
+ * right/up of it. The PPM's first row is the top (GL row H - 1). */
+static int glyphs(const char *a_path, const char *b_path)
+{
+    unsigned w, h, w2, h2;
+    unsigned char *a = load_ppm(a_path, &w, &h), *b = load_ppm(b_path, &w2, &h2);
+    if (w != w2 || h != h2 || w < 360 || h < 860) {
+        printf("sizes differ or too small: %ux%u and %ux%u\n", w, h, w2, h2);
+        return 1;
+    }
+    for (int f = 0; f < 2; f++) {
+        printf("font %d:", f);
+        for (int c = 0; c < 256; c++) {
+            int ox = 20 + 20 * (c % 16), oy = 20 + 24 * (c / 16) + 400 * f;
+            bool differs = false;
+            for (int y = oy - 4; y < oy + 18 && !differs; y++)
+                for (int x = ox - 4; x < ox + 16 && !differs; x++) {
+                    size_t i = ((size_t)(h - 1 - (unsigned)y) * w + (unsigned)x) * 3;
+                    differs = memcmp(a + i, b + i, 3) != 0;
+                }
+            if (differs)
+                printf(" %d", c);
+        }
+        printf("\n");
+    }
+    /* the glutBitmapString lines, from (20, 830) down one 9x15 line */
+    bool differs = false;
+    for (int y = 805; y < 850; y++)
+        for (int x = 10; x < 120; x++) {
+            size_t i = ((size_t)(h - 1 - (unsigned)y) * w + (unsigned)x) * 3;
+            differs |= memcmp(a + i, b + i, 3) != 0;
+        }
+    printf("string: %s\n", differs ? "differs" : "same");
+    free(a);
+    free(b);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 4 && strcmp(argv[1], "glyphs") == 0)
+        return glyphs(argv[2], argv[3]);
+    unsigned w, h, w2, h2;
+    if (argc == 3 && strcmp(argv[1], "size") == 0) {
+        free(load(argv[2], &w, &h));
+        printf("%u %u\n", w, h);
+        return 0;
+    }
+    if (argc == 5 && strcmp(argv[1], "pixel") == 0) {
+        unsigned char *p = load(argv[2], &w, &h);
+        unsigned x = (unsigned)atoi(argv[3]), y = (unsigned)atoi(argv[4]);
+        if (x >= w || y >= h) {
+            fprintf(stderr, "pngtool: (%u, %u) outside %ux%u\n", x, y, w, h);
+            return 2;
+        }
+        const unsigned char *q = p + ((size_t)y * w + x) * 3;
+        printf("%u %u %u\n", q[0], q[1], q[2]);
+        free(p);
+        return 0;
+    }
+    if (argc == 4 && strcmp(argv[1], "xwd2png") == 0)
+        return xwd2png(argv[2], argv[3]);
+    if (argc == 4 && strcmp(argv[1], "same") == 0) {
+        unsigned char *a = load(argv[2], &w, &h), *b = load(argv[3], &w2, &h2);
+        if (w != w2 || h != h2) {
+            printf("sizes differ: %ux%u and %ux%u\n", w, h, w2, h2);
+            return 1;
+        }
+        size_t diff = 0, first = 0;
+        for (size_t i = 0; i < (size_t)w * h; i++)
+            if (memcmp(a + 3 * i, b + 3 * i, 3) != 0 && diff++ == 0)
+                first = i;
+        if (diff) {
+            printf("%zu of %zu pixels differ; first at (%zu, %zu): %u %u %u vs %u %u %u\n", diff,
+                   (size_t)w * h, first % w, first / w, a[3 * first], a[3 * first + 1],
+                   a[3 * first + 2], b[3 * first], b[3 * first + 1], b[3 * first + 2]);
+            return 1;
+        }
+        free(a);
+        free(b);
+        return 0;
+    }
+    fprintf(stderr, "usage: pngtool size F | pixel F X Y | xwd2png IN OUT | same A B | glyphs A B\n");
+    return 2;
+}
