@@ -23,12 +23,6 @@
 #include "raster.h"
 #include "texture.h"
 
-/* The texturing and per-fragment lighting stages live in texture_env.c and phong.c; until those
- * files are in the tree the references are weak, and a stage whose function is missing is
- * skipped (validate never selects it). */
-#pragma weak sgl_texture_block
-#pragma weak sgl_phong_block
-
 static float clamp01(float c)
 {
     /* Written so that NaN maps to 0. */
@@ -772,9 +766,9 @@ void sgl_fragment_validate(sgl_context *ctx)
     else
         rs->write = pick_write(fb->format, written != stored);
 
-    /* Colour computation. rs->phong was set with the attribute list (raster.c). */
-    rs->phong = rs->phong && sgl_phong_block != NULL;
-    rs->texture = ctx->tex.active_mask != 0 && sgl_texture_block != NULL;
+    /* Colour computation. rs->phong was set with the attribute list (raster.c); texturing
+     * runs sgl_texture_block (texture_env.c), Phong sgl_phong_block (phong.c). */
+    rs->texture = ctx->tex.active_mask != 0;
     rs->fog = NULL;
     if (sgl_enable_extra_get(ctx, GL_FOG)) {
         rs->fog = ctx->fog.mode == GL_LINEAR ? fog_linear

@@ -31,6 +31,23 @@ typedef struct sgl_pixel_rect {
  * The caller checked that the raster position is valid. */
 void sgl_pixels_draw(sgl_context *ctx, const sgl_pixel_rect *img);
 
+/* api_pixels.c: glDrawPixels (kind 0) and glBitmap (kind 1) in a display list, for dlist.c,
+ * as sgl_tex_list_* for textures (spec 5.4: the image is unpacked at compile time with the
+ * unpack store of then; the raster position, zoom and pixel transfer apply when the list runs).
+ * sgl_pixels_list_image returns the argument error to record (GL_NO_ERROR when valid; the
+ * buffer checks are made at replay) and the float words the unpacked image takes (0: nothing to
+ * store, the call still runs: a NULL bitmap moves the raster position);
+ * sgl_pixels_list_unpack fills them (colour formats: RGBA floats, depth: floats, stencil:
+ * uint32 indices in the float words, bitmaps: 0/1 floats); sgl_pixels_list_replay runs the call
+ * on them (format: glDrawPixels's; bitmap_args: glBitmap's xorig, yorig, xmove, ymove; data
+ * NULL when nothing was stored). */
+GLenum sgl_pixels_list_image(sgl_context *ctx, int kind, GLsizei w, GLsizei h, GLenum format,
+                             GLenum type, const GLvoid *pixels, size_t *words);
+void sgl_pixels_list_unpack(sgl_context *ctx, int kind, GLsizei w, GLsizei h, GLenum format,
+                            GLenum type, const GLvoid *pixels, float *out);
+void sgl_pixels_list_replay(sgl_context *ctx, int kind, GLsizei w, GLsizei h, GLenum format,
+                            const float bitmap_args[4], const float *data);
+
 /* accum.c */
 /* (Re)allocate the accumulation buffer for the bound size when the context has accum bits;
  * false on allocation failure (the old buffer is kept). Called by sgl_fb_bind. */

@@ -172,10 +172,9 @@ static sgl_plane plane_const(double a)
 
 /* Per-vertex values of the interpolated attributes, in SGL_ATTR_* order. Flat shading replaces
  * the colours only. Z and the colours always; the others (fog, texture coordinates, Phong
- * inputs) only when the list has any, since copying all 36 values per vertex measurably slows
- * small triangles (tiny500k: +5% instructions). */
-static void vertex_attrs(const struct sgl_raster_state *rs, const sgl_vertex *v,
-                         const sgl_prim_attr *pa, float out[SGL_ATTR_COUNT])
+ * inputs) only when the list has any (vertex_attrs_extra), since copying all 36 values per
+ * vertex measurably slows small triangles (tiny500k: +5% instructions). */
+static void vertex_attrs(const sgl_vertex *v, const sgl_prim_attr *pa, float out[SGL_ATTR_COUNT])
 {
     const sgl_vertex *cv = pa->flat ? pa->flat : v;
     out[SGL_ATTR_Z] = v->win[2] + pa->depth_offset;
@@ -183,8 +182,10 @@ static void vertex_attrs(const struct sgl_raster_state *rs, const sgl_vertex *v,
         out[SGL_ATTR_R + c] = cv->color[pa->face][c];
     for (int c = 0; c < 3; c++)
         out[SGL_ATTR_SR + c] = cv->spec[pa->face][c];
-    if (rs->nattr_nospec <= 5) /* Z, R, G, B, A */
-        return;
+}
+
+static void vertex_attrs_extra(const sgl_vertex *v, float out[SGL_ATTR_COUNT])
+{
     out[SGL_ATTR_FOG] = v->fog;
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
         for (int c = 0; c < 4; c++)
@@ -193,6 +194,12 @@ static void vertex_attrs(const struct sgl_raster_state *rs, const sgl_vertex *v,
         out[SGL_ATTR_EYE + c] = v->eye[c];
         out[SGL_ATTR_NX + c] = v->normal[c];
     }
+}
+
+/* More than Z, R, G, B, A (and the secondary colour) is interpolated. */
+static bool has_extra(const struct sgl_raster_state *rs)
+{
+    return rs->nattr_nospec > 5;
 }
 
 /* Attributes whose value is the provoking vertex's under flat shading. */
@@ -226,24 +233,16 @@ static float vertex_q(const sgl_vertex *v)
     return (q > 0.0f && q < INFINITY) ? q : 1.0f;
 }
 
-void sgl_setup_planes(sgl_context *ctx, sgl_setup *s, const sgl_vertex *const v[3],
-                      const float pos[3][2], const sgl_prim_attr *pa)
+/* The perspective-corrected attribute planes of a triangle: attributes list[1..nattr), or
+ * 1..nattr in order when list is NULL (the default list Z, R, G, B, A, SR, SG, SB is the
+ * identity). Instantiated for both so the common case loops over consecutive attributes, which
+ * the compiler turns into straight-line code with plane3's shared terms computed once
+ * (measured: the indexed loop alone costs tiny500k +6% instructions). */
+static inline __attribute__((always_inline)) void tri_planes(sgl_setup *s, const uint8_t *list,
+                                                            int nattr, const float (*a)[SGL_ATTR_COUNT],
+                                                            const float q[3], const float pos[3][2],
+                                                            bool flat)
 {
-    const struct sgl_raster_state *rs = ctx->raster;
-    float a[3][SGL_ATTR_COUNT];
-    float q[3];
-    for (int i = 0; i < 3; i++) {
-        vertex_attrs(rs, v[i], pa, a[i]);
-        q[i] = vertex_q(v[i]);
-    }
-    ctx->raster->block.face = pa->face;
-    s->has_spec = rs->nattr > rs->nattr_nospec && any_spec(a, 3);
-    /* Without a secondary colour its planes are never evaluated (see shade_block): skip them. */
-    int nattr = prim_nattr(rs, s->has_spec);
-    /* Window z is affine in window x, y (it is produced by the viewport transform after the
-     * divide), so it gets a plain plane. */
-    s->plane[SGL_ATTR_Z] = plane3(pos, a[0][SGL_ATTR_Z], a[1][SGL_ATTR_Z], a[2][SGL_ATTR_Z]);
-    s->perspective = !(q[0] == q[1] && q[1] == q[2]);
     if (s->perspective) {
         /* Perspective-correct: a/w and 1/w are affine in window coordinates; the traversal
          * divides per pixel (spec section 3.5.1, equation 3.6). */
@@ -252,7 +251,7 @@ void sgl_setup_planes(sgl_context *ctx, sgl_setup *s, const sgl_vertex *const v[
          * flat (constant) attribute c gets the plane of c/w, not of c: it then comes out as c
          * (flat colours are the same at the three vertices, see vertex_attrs). */
         for (int i = 1; i < nattr; i++) {
-            int k = rs->attrs[i];
+            int k = list ? list[i] : i;
             s->plane[k] = plane3(pos, (double)a[0][k] * q[0], (double)a[1][k] * q[1],
                                  (double)a[2][k] * q[2]);
         }
@@ -261,10 +260,42 @@ void sgl_setup_planes(sgl_context *ctx, sgl_setup *s, const sgl_vertex *const v[
          * the identity, interpolate directly. */
         s->q = plane_const(1.0);
         for (int i = 1; i < nattr; i++) {
-            int k = rs->attrs[i];
-            s->plane[k] = pa->flat && is_color_attr(k) ? plane_const(a[0][k])
-                                                       : plane3(pos, a[0][k], a[1][k], a[2][k]);
+            int k = list ? list[i] : i;
+            s->plane[k] = flat && is_color_attr(k) ? plane_const(a[0][k])
+                                                   : plane3(pos, a[0][k], a[1][k], a[2][k]);
         }
+    }
+}
+
+void sgl_setup_planes(sgl_context *ctx, sgl_setup *s, const sgl_vertex *const v[3],
+                      const float pos[3][2], const sgl_prim_attr *pa)
+{
+    const struct sgl_raster_state *rs = ctx->raster;
+    float a[3][SGL_ATTR_COUNT];
+    float q[3];
+    for (int i = 0; i < 3; i++) {
+        vertex_attrs(v[i], pa, a[i]);
+        q[i] = vertex_q(v[i]);
+    }
+    if (has_extra(rs))
+        for (int i = 0; i < 3; i++)
+            vertex_attrs_extra(v[i], a[i]);
+    ctx->raster->block.face = pa->face;
+    s->has_spec = rs->nattr > rs->nattr_nospec && any_spec(a, 3);
+    /* Without a secondary colour its planes are never evaluated (see shade_block): skip them. */
+    int nattr = prim_nattr(rs, s->has_spec);
+    /* Window z is affine in window x, y (it is produced by the viewport transform after the
+     * divide), so it gets a plain plane. */
+    s->plane[SGL_ATTR_Z] = plane3(pos, a[0][SGL_ATTR_Z], a[1][SGL_ATTR_Z], a[2][SGL_ATTR_Z]);
+    s->perspective = !(q[0] == q[1] && q[1] == q[2]);
+    if (!has_extra(rs)) {
+        tri_planes(s, NULL, nattr, (const float (*)[SGL_ATTR_COUNT])a, q, pos, pa->flat != NULL);
+    } else {
+        /* A local copy: read through rs (uint8_t may alias anything) the list would be
+         * reloaded after every plane stored. */
+        uint8_t list[SGL_ATTR_COUNT];
+        memcpy(list, rs->attrs, sizeof list);
+        tri_planes(s, list, nattr, (const float (*)[SGL_ATTR_COUNT])a, q, pos, pa->flat != NULL);
     }
 }
 
@@ -284,8 +315,12 @@ void sgl_setup_planes_line(sgl_context *ctx, sgl_setup *s, const sgl_vertex *v0,
     const struct sgl_raster_state *rs = ctx->raster;
     float a[2][SGL_ATTR_COUNT];
     float q[2] = {vertex_q(v0), vertex_q(v1)};
-    vertex_attrs(rs, v0, pa, a[0]);
-    vertex_attrs(rs, v1, pa, a[1]);
+    vertex_attrs(v0, pa, a[0]);
+    vertex_attrs(v1, pa, a[1]);
+    if (has_extra(rs)) {
+        vertex_attrs_extra(v0, a[0]);
+        vertex_attrs_extra(v1, a[1]);
+    }
     ctx->raster->block.face = pa->face;
     s->has_spec = rs->nattr > rs->nattr_nospec && any_spec(a, 2);
     s->perspective = q[0] != q[1];
@@ -305,7 +340,9 @@ void sgl_setup_planes_const(sgl_context *ctx, sgl_setup *s, const sgl_vertex *v,
 {
     const struct sgl_raster_state *rs = ctx->raster;
     float a[SGL_ATTR_COUNT];
-    vertex_attrs(rs, v, pa, a);
+    vertex_attrs(v, pa, a);
+    if (has_extra(rs))
+        vertex_attrs_extra(v, a);
     ctx->raster->block.face = pa->face;
     s->has_spec = rs->nattr > rs->nattr_nospec &&
                   any_spec((const float (*)[SGL_ATTR_COUNT])&a, 1);
@@ -432,6 +469,38 @@ static uint64_t stipple_mask(const sgl_context *ctx, const sgl_setup *s, int bx,
     return m;
 }
 
+/* Evaluate the attributes list[0..nattr) of s (0..nattr in order when list is NULL: the default
+ * list is the identity, see tri_planes) over block rows r0..r1, perspective-correct all but Z.
+ * Instantiated for both so the common case walks consecutive attributes without reloading the
+ * list after every store (uint8_t may alias the floats stored; measured on lit200k: the indexed
+ * loop alone adds 4% instructions). */
+static inline __attribute__((always_inline)) void eval_block(const sgl_setup *s,
+                                                            sgl_frag_block *b,
+                                                            const uint8_t *rslist, int nattr,
+                                                            int bx, int by, int r0, int r1)
+{
+    uint8_t list[SGL_ATTR_COUNT];
+    if (rslist)
+        memcpy(list, rslist, sizeof list);
+    for (int i = 0; i < nattr; i++) {
+        int k = rslist ? list[i] : i;
+        eval_plane(&s->plane[k], bx, by, r0, r1, b->attr[k]);
+    }
+    if (s->perspective) {
+        float w[SGL_BLOCK_PIXELS];
+        int p0 = r0 * SGL_BLOCK, p1 = (r1 + 1) * SGL_BLOCK;
+        eval_plane(&s->q, bx, by, r0, r1, w);
+        for (int p = p0; p < p1; p++)
+            w[p] = 1.0f / w[p];
+        /* list[0] is Z, affine in screen space; all others are divided. */
+        for (int i = 1; i < nattr; i++) {
+            float *a = b->attr[rslist ? list[i] : i];
+            for (int p = p0; p < p1; p++)
+                a[p] *= w[p];
+        }
+    }
+}
+
 static void shade_block(sgl_context *ctx, const sgl_setup *s, int bx, int by, uint64_t mask)
 {
     sgl_frag_block *b = &ctx->raster->block;
@@ -460,21 +529,14 @@ static void shade_block(sgl_context *ctx, const sgl_setup *s, int bx, int by, ui
     b->row1 = r1;
     /* Without a secondary colour its planes are skipped (and the colour sum ignores them). */
     int nattr = prim_nattr(rs, s->has_spec);
-    for (int i = 0; i < nattr; i++)
-        eval_plane(&s->plane[rs->attrs[i]], bx, by, r0, r1, b->attr[rs->attrs[i]]);
-    if (s->perspective) {
-        float w[SGL_BLOCK_PIXELS];
-        int p0 = r0 * SGL_BLOCK, p1 = (r1 + 1) * SGL_BLOCK;
-        eval_plane(&s->q, bx, by, r0, r1, w);
-        for (int p = p0; p < p1; p++)
-            w[p] = 1.0f / w[p];
-        /* attrs[0] is Z, affine in screen space; all others are divided. */
-        for (int i = 1; i < nattr; i++) {
-            float *a = b->attr[rs->attrs[i]];
-            for (int p = p0; p < p1; p++)
-                a[p] *= w[p];
-        }
-    }
+    /* Without extras the count is a constant, 5 or 8 (with the secondary colour), so that
+     * these instances unroll completely. */
+    if (!has_extra(rs) && nattr == SGL_ATTR_SR)
+        eval_block(s, b, NULL, SGL_ATTR_SR, bx, by, r0, r1);
+    else if (!has_extra(rs))
+        eval_block(s, b, NULL, SGL_ATTR_FOG, bx, by, r0, r1);
+    else
+        eval_block(s, b, rs->attrs, nattr, bx, by, r0, r1);
     sgl_fragment_block(ctx, b);
 }
 

@@ -15,7 +15,7 @@ static void select_write(sgl_context *ctx, GLuint v)
     struct sgl_select_state *s = &ctx->select;
     if (s->count < s->size)
         s->buffer[s->count] = v;
-    if (s->count < INT32_MAX)
+    if (s->count < INT32_MAX) /* saturates: past the size, only "overflowed" matters */
         s->count++;
 }
 
@@ -25,7 +25,7 @@ static void select_write(sgl_context *ctx, GLuint v)
  * 2^32 - 1, as the specification's scaling to [0, 2^32 - 1] intends. */
 static GLuint depth_to_uint(float z)
 {
-    if (z <= 0.0f)
+    if (!(z > 0.0f)) /* also NaN, which a degenerate vertex can carry */
         return 0u;
     if (z >= 1.0f)
         return 0xffffffffu;
@@ -93,7 +93,7 @@ static void feedback_write(sgl_context *ctx, GLfloat v)
     struct sgl_feedback_state *f = &ctx->feedback;
     if (f->count < f->size)
         f->buffer[f->count] = v;
-    if (f->count < INT32_MAX)
+    if (f->count < INT32_MAX) /* saturates, as select_write */
         f->count++;
 }
 

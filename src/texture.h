@@ -320,7 +320,8 @@ void sgl_tex_sampler_init(sgl_tex_sampler *sp, const sgl_texture_object *obj, in
 
 /* LOD of a 2x2 quad (spec 3.8.8 with llvmpipe's approximations, see texture_sample.c):
  * s[k], t[k] are s/q, t/q of pixels (x, y), (x+1, y), (x, y+1), (x+1, y+1); w, h the base
- * level's size (h = 0 for 1D). Before bias and clamping. */
+ * level's size (h = 0 for 1D). Differences along the upper row and the left column, as
+ * llvmpipe. Before bias and clamping. */
 float sgl_tex_quad_lambda(const float s[4], const float t[4], int w, int h);
 /* The log2 approximation used for lambda: exact at powers of two, linear in between. */
 float sgl_tex_fast_log2(float x);

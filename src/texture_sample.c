@@ -11,7 +11,8 @@
  *   after, weight frac(u - 1/2) in float; llvmpipe keeps 8 weight bits for 8-bit textures, a
  *   difference below 1/255 of the texel step.
  * - Level of detail: one lambda per quad (llvmpipe's default), from the differences of u and v
- *   (texel units) between pixel (x+1, y) and (x, y), and (x, y+1) and (x, y):
+ *   (texel units) between pixels (x+1, y+1) and (x, y+1) (the quad's upper row), and (x, y+1)
+ *   and (x, y) (its left column), as llvmpipe pairs them:
  *     rho^2 = max(dudx^2 + dvdx^2, dudy^2 + dvdy^2),  lambda = log2(rho^2) / 2
  *   with the log2 approximation llvmpipe uses (exponent + mantissa - 1: exact at powers of two,
  *   linear between). Measured on Mesa 22.3.6 llvmpipe with two-level textures where the
@@ -30,9 +31,10 @@
  *   and GL_CLAMP_TO_BORDER) read the border colour, which GL_LINEAR blends in as Mesa does.
  * - 1D textures are 2D images one row high whose t coordinate is ignored (row 0 always).
  * - Fast paths (2D RGBA8 without border, both wraps REPEAT with power-of-two sizes or both
- *   CLAMP_TO_EDGE): LINEAR/LINEAR and LINEAR_MIPMAP_LINEAR/LINEAR filter in 8-bit fixed point
- *   (see "Fast paths" below), within 2/255 (bilinear) and 3/255 (trilinear) of the generic
- *   float filter; everything else goes through block_generic.
+ *   CLAMP_TO_EDGE): NEAREST/NEAREST (the same texels as the generic path), LINEAR/LINEAR and
+ *   LINEAR_MIPMAP_LINEAR/LINEAR filter in 8-bit fixed point (see "Fast paths" below), within
+ *   2/255 (bilinear) and 3/255 (trilinear) of the generic float filter; everything else goes
+ *   through block_generic.
  */
 #include <math.h>
 #include <string.h>
@@ -110,7 +112,10 @@ float sgl_tex_fast_log2(float x)
 float sgl_tex_quad_lambda(const float s[4], const float t[4], int w, int h)
 {
     float fw = (float)w, fh = (float)h;
-    float dudx = (s[1] - s[0]) * fw, dvdx = (t[1] - t[0]) * fh;
+    /* x differences along the quad's upper row, y differences along its left column: the
+     * pairs llvmpipe uses (its quads are stored top row first; measured on curved geometry,
+     * tex_lit_sphere: 100% of pixels within 1/255, against 99.97% for the lower row). */
+    float dudx = (s[3] - s[2]) * fw, dvdx = (t[3] - t[2]) * fh;
     float dudy = (s[2] - s[0]) * fw, dvdy = (t[2] - t[0]) * fh;
     float rx = dudx * dudx + dvdx * dvdx, ry = dudy * dudy + dvdy * dvdy;
     float rho2 = rx > ry ? rx : ry;
@@ -489,8 +494,8 @@ static void block_generic(const sgl_tex_sampler *sp, const sgl_frag_block *b, fl
 
 /* ---- Fast paths: bilinear and trilinear 2D RGBA8 --------------------------------------------
  * For 2D colour textures without border, wrap GL_REPEAT (power-of-two sizes) or
- * GL_CLAMP_TO_EDGE on both axes, and min/mag LINEAR/LINEAR (lambda cannot matter) or
- * LINEAR_MIPMAP_LINEAR/LINEAR (trilinear). Texel coordinates go to 24.8 fixed point:
+ * GL_CLAMP_TO_EDGE on both axes, and min/mag NEAREST/NEAREST or LINEAR/LINEAR (lambda cannot
+ * matter) or LINEAR_MIPMAP_LINEAR/LINEAR (trilinear). Texel coordinates go to 24.8 fixed point:
  * u8 = round((s' w - 1/2) 256), texel u8 >> 8, weight a = u8 & 255 (of 256), as llvmpipe's AoS
  * path for 8-bit textures does. The blend is SWAR: the four channels in the 16-bit lanes of a
  * uint64; a lerp along s, (t0 (256 - a) + t1 a + 128) >> 8, keeps each lane below 2^16, then
@@ -504,14 +509,16 @@ static void block_generic(const sgl_tex_sampler *sp, const sgl_frag_block *b, fl
 
 /* u8 = round((s' size - 1/2) 256) for the fragments p0..p1, in three loops GCC vectorizes
  * (fused into one, the clamp's selects stop it: "control flow in loop"). */
-static void fixed8_coords(const float *as, const float *aq, float size, int p0, int p1,
-                          int *out)
+static void fixed8_coords(const float *as, const float *aq, float size, float offset, int p0,
+                          int p1, int *out)
 {
     float u[64];
     float scale = size * 256.0f;
     for (int p = p0; p < p1; p++)
-        /* (u - 1/2) 256, + 1/2 to round below; s / q formed as s (1 / q) like quad_coords. */
-        u[p] = as[p] * (1.0f / aq[p]) * scale - 127.5f;
+        /* LINEAR: offset 127.5, (u - 1/2) 256 + 1/2 to round below; NEAREST: offset 0, and
+         * floor(u 256) >> 8 = floor(u), the generic path's texel (scaling by 256 is exact).
+         * s / q is formed as s (1 / q) like quad_coords. */
+        u[p] = as[p] * (1.0f / aq[p]) * scale - offset;
     for (int p = p0; p < p1; p++) {
         float v = u[p] > -FAST_LIMIT ? u[p] : -FAST_LIMIT; /* also NaN */
         u[p] = v < FAST_LIMIT ? v : FAST_LIMIT;
@@ -648,10 +655,36 @@ static void unpack_texels(const uint32_t *texel, int p0, int p1, float out[4][64
         int p0 = b->row0 * SGL_BLOCK, p1 = (b->row1 + 1) * SGL_BLOCK;                             \
         int u8[64], v8[64];                                                                       \
         uint32_t texel[64];                                                                       \
-        fixed8_coords(as, aq, (float)w, p0, p1, u8);                                              \
-        fixed8_coords(at, aq, (float)h, p0, p1, v8);                                              \
+        fixed8_coords(as, aq, (float)w, 127.5f, p0, p1, u8);                                      \
+        fixed8_coords(at, aq, (float)h, 127.5f, p0, p1, v8);                                      \
         for (int p = p0; p < p1; p++)                                                             \
             texel[p] = BILERP(img->texels, w, h, u8[p], v8[p]);                                   \
+        unpack_texels(texel, p0, p1, out);                                                        \
+    }
+
+/* Magnification and non-mipmapped minification both GL_NEAREST: texel floor(u), floor(v). */
+#define FAST_NEAREST(name, WRAP_OK, WRAP)                                                         \
+    static void name(const sgl_tex_sampler *sp, const sgl_frag_block *b, float out[4][64])       \
+    {                                                                                             \
+        if (!levels_ok_##WRAP_OK(sp, sp->base)) {                                                 \
+            block_generic(sp, b, out);                                                            \
+            return;                                                                               \
+        }                                                                                         \
+        const sgl_tex_image *img = &sp->obj->level[sp->base];                                     \
+        int w = img->width, h = img->height;                                                      \
+        const float *as = b->attr[sp->attr], *at = b->attr[sp->attr + 1];                        \
+        const float *aq = b->attr[sp->attr + 3];                                                  \
+        int p0 = b->row0 * SGL_BLOCK, p1 = (b->row1 + 1) * SGL_BLOCK;                             \
+        int u8[64], v8[64];                                                                       \
+        uint32_t texel[64];                                                                       \
+        fixed8_coords(as, aq, (float)w, 0.0f, p0, p1, u8);                                        \
+        fixed8_coords(at, aq, (float)h, 0.0f, p0, p1, v8);                                        \
+        for (int p = p0; p < p1; p++) {                                                           \
+            int i = u8[p] >> 8, j = v8[p] >> 8;                                                   \
+            WRAP(i, w);                                                                           \
+            WRAP(j, h);                                                                           \
+            memcpy(&texel[p], img->texels + 4 * ((size_t)j * (size_t)w + (size_t)i), 4);          \
+        }                                                                                         \
         unpack_texels(texel, p0, p1, out);                                                        \
     }
 
@@ -729,6 +762,8 @@ LEVELS_OK(sp, pot)
 LEVELS_OK(sp, any)
 FAST_BILINEAR(block_bilinear_repeat, pot, bilerp_repeat)
 FAST_BILINEAR(block_bilinear_edge, any, bilerp_edge)
+FAST_NEAREST(block_nearest_repeat, pot, WRAP_REPEAT_POT)
+FAST_NEAREST(block_nearest_edge, any, WRAP_EDGE)
 FAST_TRILINEAR(block_trilinear_repeat, pot, bilerp_repeat)
 FAST_TRILINEAR(block_trilinear_edge, any, bilerp_edge)
 #undef WRAP_REPEAT_POT
@@ -738,6 +773,7 @@ FAST_TRILINEAR(block_trilinear_edge, any, bilerp_edge)
 #undef FAST_BILERP
 #undef LEVELS_OK
 #undef FAST_BILINEAR
+#undef FAST_NEAREST
 #undef FAST_TRILINEAR
 
 /* ---- Sampler selection ------------------------------------------------------------------------ */
@@ -790,6 +826,14 @@ void sgl_tex_sampler_init(sgl_tex_sampler *sp, const sgl_texture_object *obj, in
             sp->block = block_bilinear_repeat;
         else if (obj->wrap_s == GL_CLAMP_TO_EDGE)
             sp->block = block_bilinear_edge;
+    }
+    if (SGL_FAST_BILINEAR && !sp->is_1d && sp->texel == texel_color &&
+        obj->min_filter == GL_NEAREST && obj->mag_filter == GL_NEAREST &&
+        obj->wrap_s == obj->wrap_t) {
+        if (obj->wrap_s == GL_REPEAT)
+            sp->block = block_nearest_repeat;
+        else if (obj->wrap_s == GL_CLAMP_TO_EDGE)
+            sp->block = block_nearest_edge;
     }
     if (SGL_FAST_BILINEAR && !sp->is_1d && sp->texel == texel_color &&
         obj->min_filter == GL_LINEAR_MIPMAP_LINEAR && obj->mag_filter == GL_LINEAR &&

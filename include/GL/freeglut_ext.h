@@ -102,6 +102,13 @@ FGAPI void FGAPIENTRY glutWireRhombicDodecahedron(void);
 FGAPI void FGAPIENTRY glutSolidRhombicDodecahedron(void);
 FGAPI void FGAPIENTRY glutWireCylinder(double radius, double height, GLint slices, GLint stacks);
 FGAPI void FGAPIENTRY glutSolidCylinder(double radius, double height, GLint slices, GLint stacks);
+FGAPI void FGAPIENTRY glutWireSierpinskiSponge(int num_levels, double offset[3], double scale);
+FGAPI void FGAPIENTRY glutSolidSierpinskiSponge(int num_levels, double offset[3], double scale);
+/* The rest of Newell's tea set (the teapot is in freeglut_std.h) */
+FGAPI void FGAPIENTRY glutWireTeacup(double size);
+FGAPI void FGAPIENTRY glutSolidTeacup(double size);
+FGAPI void FGAPIENTRY glutWireTeaspoon(double size);
+FGAPI void FGAPIENTRY glutSolidTeaspoon(double size);
 
 /* Fonts */
 FGAPI int FGAPIENTRY glutBitmapHeight(void *font);

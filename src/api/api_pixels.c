@@ -249,15 +249,83 @@ static void *image_alloc(sgl_context *ctx, size_t n, size_t s)
     return p;
 }
 
-/* Display lists: glDrawPixels and glBitmap would have to store the unpacked image at compile
- * time (spec 5.4), which needs an out-of-line data kind in dlist.c that does not exist yet.
- * Until then they are neither recorded nor executed in GL_COMPILE mode, and only executed in
+/* Display lists: glDrawPixels and glBitmap store the unpacked image at compile time (spec 5.4),
+ * which needs a save function with out-of-line data in dlist.c; the helpers are here
+ * (sgl_pixels_list_*, pixels.h), the dlist.c side is not written yet. Until it is, the two
+ * calls are neither recorded nor executed in GL_COMPILE mode, and only executed in
  * GL_COMPILE_AND_EXECUTE mode. */
 #define SGL_SKIP_IN_COMPILE(ctx)                                                                  \
     do {                                                                                          \
         if ((ctx)->list_compiling && !(ctx)->list_execute)                                        \
             return;                                                                               \
     } while (0)
+
+/* Words of the unpacked form of a w x h image of format (unpack_image below): 4 floats per
+ * pixel for colour formats, 1 for depth and stencil (indices stored as their uint32 bits); 0
+ * when that overflows. */
+static size_t image_words(GLenum format, size_t n)
+{
+    size_t per = format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX ? 1 : 4;
+    return n > SIZE_MAX / (per * sizeof(float)) ? 0 : n * per;
+}
+
+/* The image in client memory as values before pixel transfer: RGBA floats (colour indices
+ * become RGBA through the GL_PIXEL_MAP_I_TO_* maps (spec 3.6.5), whose default is one entry of
+ * 0: every index gives (0, 0, 0, 0), as in Mesa), depth floats, or stencil indices. */
+static void unpack_image(const sgl_pixel_store *ps, int w, int h, GLenum format, GLenum type,
+                         const void *pixels, void *out)
+{
+    if (format == GL_DEPTH_COMPONENT)
+        sgl_unpack_depth(ps, w, h, type, pixels, out);
+    else if (format == GL_STENCIL_INDEX)
+        sgl_unpack_index(ps, w, h, type, pixels, out);
+    else if (format == GL_COLOR_INDEX)
+        memset(out, 0, (size_t)w * (size_t)h * 4 * sizeof(float));
+    else
+        sgl_unpack_rgba(ps, w, h, format, type, pixels, out);
+}
+
+/* Pixel transfer on the unpacked image img (image_words floats, modified in place) and the
+ * rectangle at the raster position. */
+static void draw_image(sgl_context *ctx, int width, int height, GLenum format, void *img)
+{
+    size_t n = (size_t)width * (size_t)height;
+    sgl_pixel_rect r;
+    memset(&r, 0, sizeof r);
+    r.width = width;
+    r.height = height;
+    r.x = raster_round(ctx->raster_pos.win[0]);
+    r.y = raster_round(ctx->raster_pos.win[1]);
+    r.zoom_x = ctx->pixel.zoom[0];
+    r.zoom_y = ctx->pixel.zoom[1];
+    if (format == GL_DEPTH_COMPONENT) {
+        if (sgl_pixel_transfer_depth_active(ctx))
+            sgl_pixel_transfer_depth(ctx, img, n);
+        r.kind = SGL_PIXELS_DEPTH;
+        r.depth = img;
+    } else if (format == GL_STENCIL_INDEX) {
+        sgl_pixel_transfer_index(ctx, img, n);
+        r.kind = SGL_PIXELS_STENCIL;
+        r.index = img;
+    } else {
+        transfer_clamp_rgba(ctx, img, n);
+        r.kind = SGL_PIXELS_COLOR;
+        r.rgba = img;
+    }
+    sgl_pixels_draw(ctx, &r);
+}
+
+/* The checks of glDrawPixels that depend on the context, not on the arguments (they are made
+ * again when a list replays the call). */
+static bool draw_pixels_allowed(sgl_context *ctx, GLenum format)
+{
+    if ((format == GL_DEPTH_COMPONENT && !ctx->fb.depth) ||
+        (format == GL_STENCIL_INDEX && !ctx->fb.stencil)) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return false;
+    }
+    return true;
+}
 
 void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type,
                              const GLvoid *pixels)
@@ -275,58 +343,100 @@ void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenu
         sgl_error(ctx, err);
         return;
     }
-    if ((format == GL_DEPTH_COMPONENT && !ctx->fb.depth) ||
-        (format == GL_STENCIL_INDEX && !ctx->fb.stencil)) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+    if (!draw_pixels_allowed(ctx, format))
         return;
-    }
     /* An invalid raster position draws nothing (spec 3.6.4); so does a missing image. */
     if (!ctx->raster_pos.valid || width == 0 || height == 0 || !pixels || !ctx->fb.color)
         return;
-    size_t n = (size_t)width * (size_t)height;
-    sgl_pixel_rect r;
-    memset(&r, 0, sizeof r);
-    r.width = width;
-    r.height = height;
-    r.x = raster_round(ctx->raster_pos.win[0]);
-    r.y = raster_round(ctx->raster_pos.win[1]);
-    r.zoom_x = ctx->pixel.zoom[0];
-    r.zoom_y = ctx->pixel.zoom[1];
-    void *img = NULL;
-    if (format == GL_DEPTH_COMPONENT) {
-        float *z = img = image_alloc(ctx, n, sizeof(float));
-        if (!z)
-            return;
-        sgl_unpack_depth(&ctx->unpack, width, height, type, pixels, z);
-        if (sgl_pixel_transfer_depth_active(ctx))
-            sgl_pixel_transfer_depth(ctx, z, n);
-        r.kind = SGL_PIXELS_DEPTH;
-        r.depth = z;
-    } else if (format == GL_STENCIL_INDEX) {
-        uint32_t *idx = img = image_alloc(ctx, n, sizeof(uint32_t));
-        if (!idx)
-            return;
-        sgl_unpack_index(&ctx->unpack, width, height, type, pixels, idx);
-        sgl_pixel_transfer_index(ctx, idx, n);
-        r.kind = SGL_PIXELS_STENCIL;
-        r.index = idx;
-    } else {
-        float *rgba = img = image_alloc(ctx, n, 4 * sizeof(float));
-        if (!rgba)
-            return;
-        if (format == GL_COLOR_INDEX) {
-            /* Colour indices become RGBA through the GL_PIXEL_MAP_I_TO_* maps (spec 3.6.5),
-             * whose default is one entry of 0: every index gives (0, 0, 0, 0), as in Mesa. */
-            memset(rgba, 0, n * 4 * sizeof(float));
-        } else {
-            sgl_unpack_rgba(&ctx->unpack, width, height, format, type, pixels, rgba);
-        }
-        transfer_clamp_rgba(ctx, rgba, n);
-        r.kind = SGL_PIXELS_COLOR;
-        r.rgba = rgba;
+    size_t words = image_words(format, (size_t)width * (size_t)height);
+    void *img = words ? image_alloc(ctx, words, sizeof(float)) : NULL;
+    if (!img) {
+        if (!words)
+            sgl_error(ctx, GL_OUT_OF_MEMORY);
+        return;
     }
-    sgl_pixels_draw(ctx, &r);
+    unpack_image(&ctx->unpack, width, height, format, type, pixels, img);
+    draw_image(ctx, width, height, format, img);
     sgl_free(img);
+}
+
+/* ---- glDrawPixels and glBitmap in display lists -------------------------------------------------- */
+
+static void draw_bitmap(sgl_context *ctx, int width, int height, float xorig, float yorig,
+                        const uint8_t *bits);
+
+GLenum sgl_pixels_list_image(sgl_context *ctx, int kind, GLsizei w, GLsizei h, GLenum format,
+                             GLenum type, const GLvoid *pixels, size_t *words)
+{
+    (void)ctx;
+    *words = 0;
+    if (w < 0 || h < 0)
+        return GL_INVALID_VALUE;
+    if (kind == 0) {
+        GLenum err = sgl_unpack_check(format, type);
+        if (err != GL_NO_ERROR)
+            return err;
+    }
+    if (w == 0 || h == 0 || !pixels)
+        return GL_NO_ERROR;
+    size_t n = (size_t)w * (size_t)h;
+    *words = kind == 0 ? image_words(format, n) : n;
+    return GL_NO_ERROR;
+}
+
+void sgl_pixels_list_unpack(sgl_context *ctx, int kind, GLsizei w, GLsizei h, GLenum format,
+                            GLenum type, const GLvoid *pixels, float *out)
+{
+    if (kind == 0) {
+        unpack_image(&ctx->unpack, w, h, format, type, pixels, out);
+        return;
+    }
+    /* Bitmaps: one 0/1 float per pixel, unpacked through a byte buffer in place (the bytes
+     * occupy the first quarter of out and are expanded from the end, so none is overwritten
+     * before it is read). */
+    size_t n = (size_t)w * (size_t)h;
+    uint8_t *bits = (uint8_t *)out;
+    sgl_unpack_bitmap(&ctx->unpack, w, h, pixels, bits);
+    for (size_t i = n; i-- > 0;)
+        out[i] = bits[i] ? 1.0f : 0.0f;
+}
+
+void sgl_pixels_list_replay(sgl_context *ctx, int kind, GLsizei w, GLsizei h, GLenum format,
+                            const float bitmap_args[4], const float *data)
+{
+    if (SGL_INSIDE_BEGIN_END(ctx)) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    struct sgl_raster_pos *rp = &ctx->raster_pos;
+    if (kind == 0) {
+        if (!draw_pixels_allowed(ctx, format))
+            return;
+        if (!rp->valid || !data || !ctx->fb.color)
+            return;
+        /* Transfer works in place: on a copy, so the list keeps its image. */
+        size_t words = image_words(format, (size_t)w * (size_t)h);
+        void *img = image_alloc(ctx, words, sizeof(float));
+        if (!img)
+            return;
+        memcpy(img, data, words * sizeof(float));
+        draw_image(ctx, w, h, format, img);
+        sgl_free(img);
+        return;
+    }
+    if (!rp->valid)
+        return;
+    if (data && ctx->fb.color) {
+        uint8_t *bits = image_alloc(ctx, (size_t)w * (size_t)h, 1);
+        if (!bits)
+            return;
+        for (size_t i = 0; i < (size_t)w * (size_t)h; i++)
+            bits[i] = data[i] != 0.0f;
+        draw_bitmap(ctx, w, h, bitmap_args[0], bitmap_args[1], bits);
+        sgl_free(bits);
+    }
+    rp->win[0] += bitmap_args[2];
+    rp->win[1] += bitmap_args[3];
 }
 
 void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type)
@@ -401,6 +511,26 @@ void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
     sgl_free(img);
 }
 
+/* Bitmap fragments (0/1 bytes) at the raster position moved by the origin. */
+static void draw_bitmap(sgl_context *ctx, int width, int height, float xorig, float yorig,
+                        const uint8_t *bits)
+{
+    const struct sgl_raster_pos *rp = &ctx->raster_pos;
+    sgl_pixel_rect r;
+    memset(&r, 0, sizeof r);
+    r.kind = SGL_PIXELS_BITMAP;
+    r.width = width;
+    r.height = height;
+    /* Bitmap pixel (i, j) is window pixel (floor(xr - xo) + i, floor(yr - yo) + j); Mesa adds
+     * 1e-4 before the floor so that positions computed as 9.99999 land on pixel 10 (its
+     * _mesa_Bitmap), and so do we. The pixel zoom does not apply. */
+    r.x = floor((double)(rp->win[0] + 0.0001f - xorig));
+    r.y = floor((double)(rp->win[1] + 0.0001f - yorig));
+    r.zoom_x = r.zoom_y = 1.0;
+    r.bits = bits;
+    sgl_pixels_draw(ctx, &r);
+}
+
 void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat yorig,
                          GLfloat xmove, GLfloat ymove, const GLubyte *bitmap)
 {
@@ -421,19 +551,7 @@ void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat y
         if (!bits)
             return;
         sgl_unpack_bitmap(&ctx->unpack, width, height, bitmap, bits);
-        sgl_pixel_rect r;
-        memset(&r, 0, sizeof r);
-        r.kind = SGL_PIXELS_BITMAP;
-        r.width = width;
-        r.height = height;
-        /* Bitmap pixel (i, j) is window pixel (floor(xr - xo) + i, floor(yr - yo) + j); Mesa
-         * adds 1e-4 before the floor so that positions computed as 9.99999 land on pixel 10
-         * (its _mesa_Bitmap), and so do we. The pixel zoom does not apply. */
-        r.x = floor((double)(rp->win[0] + 0.0001f - xorig));
-        r.y = floor((double)(rp->win[1] + 0.0001f - yorig));
-        r.zoom_x = r.zoom_y = 1.0;
-        r.bits = bits;
-        sgl_pixels_draw(ctx, &r);
+        draw_bitmap(ctx, width, height, xorig, yorig, bits);
         sgl_free(bits);
     }
     rp->win[0] += xmove;

@@ -8,13 +8,14 @@
  * in the test suite) and the streams compared value by value. What that showed, and what this
  * file reproduces:
  *   - every shape goes through client vertex arrays of GLfloat (glVertexPointer /
- *     glNormalPointer, glTexCoordPointer for the teapot), enabled before and disabled after the
- *     draw; no display lists, no immediate mode;
+ *     glNormalPointer, glTexCoordPointer for the solid teapot, teacup and teaspoon), enabled
+ *     before and disabled after the draw; no display lists, no immediate mode, no other state;
  *   - angles come from float circle tables (sinf/cosf of i * (2 pi / n) computed in float), and
  *     radii and heights of cones and cylinders are stepped by repeated float addition, so the
  *     last bits match too (a cone's apex ring is then a few 1e-8 off the axis, as in freeglut);
- *   - solids are triangle strips (round shapes) or triangles (polyhedra, teapot); wire shapes are
- *     line loops per ring and per face, line strips along meridians, or GL_LINES.
+ *   - solids are triangle strips (round shapes) or triangles (polyhedra, tea set); wire shapes
+ *     are line loops per ring and per face, line strips along meridians and patch lines, or
+ *     GL_LINES.
  * The arrays are built per call in memory from malloc (the shapes run in the application, outside
  * the GL library); if an allocation fails the shape is not drawn. */
 #include <GL/freeglut.h>
@@ -44,9 +45,9 @@ FGAPI void FGAPIENTRY glutSolidSierpinskiSponge(int num_levels, double offset[3]
 #define SHAPE_PI 3.14159265358979323846f
 
 /* ---- drawing from arrays ---------------------------------------------------------------------
- * Enables the arrays, points them at vert/norm (and tex when not NULL), runs the draws the caller
- * passes as (mode, first-index-or-offset, count) through draw_fn, and disables the arrays again
- * (freeglut leaves them disabled, whatever they were before). */
+ * arrays_on enables the vertex and normal arrays (and texture coordinates when tex is not NULL)
+ * and points them at the shape's data; arrays_off disables them again after the draws, as
+ * freeglut does, whatever they were before (other enabled arrays are left alone, as there). */
 
 static void arrays_on(const GLfloat *vert, const GLfloat *norm, const GLfloat *tex)
 {
@@ -462,7 +463,7 @@ void glutWireTorus(GLdouble innerRadius, GLdouble outerRadius, GLint sides, GLin
  * Each is a table of unique vertices, one normal per face and the faces' vertex indices
  * (counter-clockwise seen from outside). The vertex array repeats each face's vertices with the
  * face normal (flat faces); solids draw triangles (a quadrilateral face as 0,1,2 0,2,3, a
- * pentagon as 0,1,2 0,2,4 4,2,3, freeglut's fans), wire shapes one line loop per face. */
+ * pentagon as 0,1,2 0,2,4 4,2,3, freeglut's split), wire shapes one line loop per face. */
 
 /* Regular tetrahedron with circumradius 1, one vertex on +x: the others at x = -1/3 on a circle
  * of radius sqrt(8/9). Face normals are the negated opposite vertices. */

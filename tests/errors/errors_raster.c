@@ -9,6 +9,29 @@
 #define GL_CURRENT_RASTER_SECONDARY_COLOR 0x845F
 #endif
 
+/* Initial values (tables 6.5, 6.17). */
+static void defaults(void)
+{
+    CHECK_GETF(GL_CURRENT_RASTER_POSITION, 0, 0, 0, 1);
+    CHECK_GETI(GL_CURRENT_RASTER_POSITION_VALID, GL_TRUE);
+    CHECK_GETF(GL_CURRENT_RASTER_COLOR, 1, 1, 1, 1);
+    CHECK_GETF(GL_CURRENT_RASTER_SECONDARY_COLOR, 0, 0, 0, 1);
+    CHECK_GETF(GL_CURRENT_RASTER_TEXTURE_COORDS, 0, 0, 0, 1);
+    CHECK_GETF(GL_CURRENT_RASTER_DISTANCE, 0);
+    CHECK_GETF(GL_CURRENT_RASTER_INDEX, 1);
+    CHECK_GETF(GL_ZOOM_X, 1);
+    CHECK_GETF(GL_ZOOM_Y, 1);
+    CHECK_GETF(GL_RED_SCALE, 1);
+    CHECK_GETF(GL_ALPHA_BIAS, 0);
+    CHECK_GETF(GL_DEPTH_SCALE, 1);
+    CHECK_GETF(GL_DEPTH_BIAS, 0);
+    CHECK_GETI(GL_INDEX_SHIFT, 0);
+    CHECK_GETI(GL_INDEX_OFFSET, 0);
+    CHECK_GETI(GL_MAP_COLOR, GL_FALSE);
+    CHECK_GETI(GL_MAP_STENCIL, GL_FALSE);
+    CHECK_GETF(GL_ACCUM_CLEAR_VALUE, 0, 0, 0, 0);
+}
+
 static void raster_values(void)
 {
     /* Object (0.5, -0.5, 0.5) with identity matrices: window ((0.5+1)/2 T_W, (-0.5+1)/2 T_H,
@@ -195,6 +218,7 @@ static void stack_and_lists(void)
 int main(void)
 {
     OSMesaContext ctx = t_setup();
+    defaults();
     raster_values();
     clipping();
     lighting();

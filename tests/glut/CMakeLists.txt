@@ -46,17 +46,15 @@ set(GLUT_PROGRAMS
   "picking 5 p,n,p,n,p"
   "timer 8 -"
   "shapes 2 x,w"
+  "shapes_ext 2 x,w"
 )
 # Waiting:
 # - bitmap_text, font_glyphs: softgl-glut's glyphs differ from freeglut's in 8x13 ' * - B D `
 #   and in 9x15 $ ' * 7 B D E F ` (bitmap_text: PSNR 32.4 dB; every other glyph is identical);
-# - shapes_ext: include/GL/freeglut_ext.h does not declare glutSolid/WireTeacup,
-#   glutSolid/WireTeaspoon and glutSolid/WireSierpinskiSponge yet (libsoftgl-glut has them;
-#   with the declarations it passes: 99.999% / 69.9 dB and 99.957% / 43.4 dB).
+#   Debian's xfonts-traditional does not restore them (see tools/gen_glut_fonts.py).
 set(GLUT_PROGRAMS_WAITING
   "bitmap_text 2 a,b"
   "font_glyphs 1 -"
-  "shapes_ext 2 x,w"
 )
 option(SOFTGL_GLUT_ALL_PROGRAMS "tests/glut: also run the programs still waiting for features" OFF)
 if(SOFTGL_GLUT_ALL_PROGRAMS)
@@ -133,8 +131,10 @@ set_tests_properties(glut.shape_geometry PROPERTIES LABELS glut TIMEOUT 300 SKIP
 
 # glut.pkgconfig: a program builds unchanged with `cc prog.c $(pkg-config --cflags --libs
 # softgl-glut)` from the build tree and renders the same frame as the CMake-built one.
+# Not in a sanitizer build: there the libraries need the ASan runtime linked first, which a
+# plain `cc prog.c $(pkg-config ...)` does not do.
 find_program(PKG_CONFIG_EXECUTABLE pkg-config)
-if(PKG_CONFIG_EXECUTABLE)
+if(PKG_CONFIG_EXECUTABLE AND NOT SOFTGL_SANITIZE)
   add_test(NAME glut.pkgconfig
     COMMAND sh -c "set -e; d=\"$1\"; mkdir -p \"$d\"; \
 cc -std=c11 -Wall -Wextra -Werror \"$2\" $(PKG_CONFIG_PATH=\"$3\" pkg-config --cflags --libs softgl-glut) -o \"$d/teapot\"; \

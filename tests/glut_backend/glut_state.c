@@ -1,5 +1,5 @@
 /* glut_state.c - GLUT bookkeeping in the headless backend, logged for an exact comparison with
- * glut_state.log: menus (entries, submenus, changes, removal, destruction), two windows and the
+ * glut_state.expected: menus (entries, submenus, changes, removal, destruction), two windows and the
  * current window, window size / position / full screen / hide and show requests, titles,
  * glutGetModifiers outside a callback, timers of equal due time firing in creation order, a
  * 0 ms timer re-armed from its callback firing once per frame step, the idle callback, and the

@@ -1,7 +1,7 @@
 #!/bin/sh
 # headless_test.sh DEMO ARGS PNGTOOL SRCDIR WORKDIR STATE - the headless backend: N frames of the right
 # size and content, scripted keys and clicks applied one per frame before its display, timers on
-# the virtual clock (the callback log must match headless_demo.log exactly), bit-identical reruns,
+# the virtual clock (the callback log must match headless_demo.expected exactly), bit-identical reruns,
 # glutLeaveMainLoop from a key, GLUT's command-line options, and the environment checked.
 set -u
 export LC_ALL=C
@@ -25,7 +25,7 @@ done
 n=$(ls "$work/a" | grep -c '^f00[0-9].png$')
 [ "$n" = 6 ] || fail "expected 6 frames f000..f005.png, found $n"
 [ -s "$work/a/err" ] && fail "stderr not empty: $(cat "$work/a/err")"
-diff -u "$src/headless_demo.log" "$work/a/log" || fail "callback log differs from headless_demo.log"
+diff -u "$src/headless_demo.expected" "$work/a/log" || fail "callback log differs from headless_demo.expected"
 for f in f000 f001 f002 f003 f004 f005; do
     cmp -s "$work/a/$f.png" "$work/b/$f.png" || fail "$f.png differs between two identical runs"
 done
@@ -93,7 +93,7 @@ check_bad SOFTGL_GLUT_OUTPUT SOFTGL_GLUT_OUTPUT="$work/x%s.png"
 SOFTGL_GLUT_OUTPUT="$work/args%d.png" "$args" -geometry 200x100+10+20 foo -iconic -display :5 \
     bar -gldebug -direct -sync >"$work/args.log" 2>"$work/args.err" || fail "glut_args failed"
 grep -q "unknown query" "$work/args.err" || fail "no warning for an unknown glutGet query"
-diff -u "$src/glut_args.log" "$work/args.log" || fail "glut_args output differs from glut_args.log"
+diff -u "$src/glut_args.expected" "$work/args.log" || fail "glut_args output differs from glut_args.expected"
 # negative offsets count from the right and bottom of the (headless 1024x768) screen
 SOFTGL_GLUT_OUTPUT="$work/args%d.png" "$args" -geometry 100x50-10-20 >"$work/args2.log" 2>&1 ||
     fail "glut_args -geometry 100x50-10-20 failed"
@@ -109,7 +109,7 @@ SOFTGL_GLUT_OUTPUT="$work/args%d.png" "$args" -display >"$work/args4.log" 2>&1
 mkdir -p "$work/state"
 (cd "$work/state" && SOFTGL_GLUT_OUTPUT="s%d.png" SOFTGL_GLUT_FRAMES=9 "$state" >log 2>err) ||
     fail "glut_state failed: $(cat "$work/state/err")"
-diff -u "$src/glut_state.log" "$work/state/log" || fail "glut_state output differs from glut_state.log"
+diff -u "$src/glut_state.expected" "$work/state/log" || fail "glut_state output differs from glut_state.expected"
 [ "$(cd "$work/state" && echo *.png)" = "s0-w2.png s0.png s1-w2.png s1.png s2-w2.png s2.png s3-w2.png s3.png s4-w2.png" ] ||
     fail "glut_state frames: $(cd "$work/state" && echo *.png)"
 [ "$("$png" size "$work/state/s3.png")" = "1024 768" ] || fail "full-screen frame is not the headless screen size"

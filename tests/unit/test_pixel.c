@@ -1,8 +1,11 @@
 /* test_pixel.c - pixel.c: format/type checks, unpacking of every type with the pixel store
  * (alignment, row length, skips, swap bytes, lsb first), packing, and pixel transfer. */
 #include "../../src/pixel.h"
+#include "../../src/pixels.h"
+#include "alloc.h"
 #include "unit.h"
 
+#include <GL/osmesa.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -370,6 +373,115 @@ static void transfer(void)
     free(ctx);
 }
 
+/* Through the GL: every allocation of glDrawPixels, glCopyPixels, glBitmap and of binding a
+ * buffer with an accumulation buffer fails once in turn; each reports GL_OUT_OF_MEMORY (or
+ * MakeCurrent false) and leaks nothing (the sanitizer build checks the leaks), and the next
+ * call works. */
+static void out_of_memory(void)
+{
+    static uint8_t fb[32 * 32 * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
+    CHECK(c != NULL);
+    if (!c)
+        return;
+    sgl_alloc_fail_nth(1);
+    CHECK(!OSMesaMakeCurrent(c, fb, GL_UNSIGNED_BYTE, 32, 32) || !sgl_alloc_fail_pending());
+    sgl_alloc_fail_nth(0);
+    CHECK(OSMesaMakeCurrent(c, fb, GL_UNSIGNED_BYTE, 32, 32));
+    glGetError();
+    static const uint8_t img[8 * 8 * 4];
+    for (int which = 0; which < 3; which++) {
+        glWindowPos2i(4, 4);
+        sgl_alloc_fail_nth(1);
+        if (which == 0)
+            glDrawPixels(8, 8, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        else if (which == 1)
+            glCopyPixels(0, 0, 8, 8, GL_COLOR);
+        else
+            glBitmap(8, 8, 0, 0, 0, 0, img);
+        bool failed = !sgl_alloc_fail_pending();
+        sgl_alloc_fail_nth(0);
+        GLenum err = glGetError();
+        CHECKF(failed ? err == GL_OUT_OF_MEMORY : err == GL_NO_ERROR, "call %d: 0x%x", which, err);
+        glDrawPixels(8, 8, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        CHECK(glGetError() == GL_NO_ERROR);
+    }
+    /* A resize reallocates the accumulation buffer; its failure keeps the old binding. */
+    static uint8_t fb2[40 * 24 * 4];
+    sgl_alloc_fail_nth(3);
+    GLboolean ok = OSMesaMakeCurrent(c, fb2, GL_UNSIGNED_BYTE, 40, 24);
+    sgl_alloc_fail_nth(0);
+    (void)ok;
+    CHECK(OSMesaMakeCurrent(c, fb2, GL_UNSIGNED_BYTE, 40, 24));
+    glClearAccum(0.5f, 0.5f, 0.5f, 0.5f);
+    glClear(GL_ACCUM_BUFFER_BIT);
+    glAccum(GL_RETURN, 1);
+    uint8_t px[4];
+    glReadPixels(39, 23, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    /* 0.5 is stored truncated as 16383, returned as 16383 / 32767 * 255 = 127.5 - 0.004: 127,
+     * as Mesa. */
+    CHECKF(px[0] == 127 && px[3] == 127, "%d %d", px[0], px[3]);
+    CHECK(glGetError() == GL_NO_ERROR);
+    OSMesaDestroyContext(c);
+}
+
+/* The display-list helpers: an image unpacked at "compile" time with one unpack store is drawn
+ * at "replay" with the raster position, zoom and transfer of then; a bitmap moves the raster
+ * position even without data. */
+static void list_helpers(void)
+{
+    static uint8_t fb[16 * 16 * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    CHECK(c != NULL && OSMesaMakeCurrent(c, fb, GL_UNSIGNED_BYTE, 16, 16));
+    if (!c)
+        return;
+    sgl_context *ctx = sgl_current();
+    /* 2x1 RGB image with alignment 1 and a skipped first pixel. */
+    static const uint8_t img[9] = {1, 2, 3, 255, 0, 0, 0, 0, 255};
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+    size_t words = 0;
+    CHECK(sgl_pixels_list_image(ctx, 0, 2, 1, GL_RGB, GL_UNSIGNED_BYTE, img, &words) ==
+          GL_NO_ERROR);
+    CHECK(words == 8);
+    float data[8];
+    sgl_pixels_list_unpack(ctx, 0, 2, 1, GL_RGB, GL_UNSIGNED_BYTE, img, data);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    CHECK(sgl_pixels_list_image(ctx, 0, -1, 1, GL_RGB, GL_UNSIGNED_BYTE, img, &words) ==
+          GL_INVALID_VALUE);
+    CHECK(sgl_pixels_list_image(ctx, 0, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, img, &words) ==
+          GL_INVALID_OPERATION);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glWindowPos2i(3, 4);
+    glPixelTransferf(GL_GREEN_BIAS, 0.5f);
+    sgl_pixels_list_replay(ctx, 0, 2, 1, GL_RGB, NULL, data);
+    glPixelTransferf(GL_GREEN_BIAS, 0);
+    const uint8_t *p = fb + (4 * 16 + 3) * 4;
+    CHECK(p[0] == 255 && p[1] == 128 && p[2] == 0 && p[3] == 255);
+    CHECK(p[4] == 0 && p[5] == 128 && p[6] == 255);
+    CHECK(data[0] == 1.0f); /* the list's copy is not changed by the transfer */
+    /* Bitmap: 3x2, rows of one byte. */
+    static const uint8_t bm[2] = {0xA0, 0x40};
+    CHECK(sgl_pixels_list_image(ctx, 1, 3, 2, 0, 0, bm, &words) == GL_NO_ERROR && words == 6);
+    float bits[6];
+    sgl_pixels_list_unpack(ctx, 1, 3, 2, 0, 0, bm, bits);
+    CHECK(bits[0] == 1 && bits[1] == 0 && bits[2] == 1 && bits[3] == 0 && bits[4] == 1 &&
+          bits[5] == 0);
+    glColor3f(0, 0, 1);
+    glWindowPos2i(8, 8);
+    const float args[4] = {0, 0, 2.5f, -1};
+    sgl_pixels_list_replay(ctx, 1, 3, 2, 0, args, bits);
+    CHECK(fb[(8 * 16 + 8) * 4 + 2] == 255 && fb[(8 * 16 + 9) * 4 + 2] == 0);
+    CHECK(fb[(9 * 16 + 9) * 4 + 2] == 255);
+    sgl_pixels_list_replay(ctx, 1, 3, 2, 0, args, NULL);
+    float rp[4];
+    glGetFloatv(GL_CURRENT_RASTER_POSITION, rp);
+    CHECK(rp[0] == 13.0f && rp[1] == 6.0f);
+    CHECK(glGetError() == GL_NO_ERROR);
+    OSMesaDestroyContext(c);
+}
+
 int main(void)
 {
     checks();
@@ -381,5 +493,7 @@ int main(void)
     packing();
     round_trip();
     transfer();
+    out_of_memory();
+    list_helpers();
     return UNIT_DONE();
 }

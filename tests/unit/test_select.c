@@ -46,6 +46,7 @@ static void z_scaling(void)
         {0x1.0p-33f, 0},                  /* truncated */
         {1.0f, 0xFFFFFFFFu},              /* the top of the range (Mesa wraps this to 0) */
         {-0.0f, 0},
+        {NAN, 0},                         /* a degenerate vertex: no undefined conversion */
     };
     for (size_t i = 0; i < sizeof table / sizeof table[0]; i++)
         CHECKF(scaled(table[i].z) == table[i].want, "z %a: got 0x%08X, want 0x%08llX",

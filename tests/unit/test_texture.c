@@ -709,6 +709,32 @@ static void check_block(void)
     CHECK_NEAR(b->color[0][0], 0.25, 1e-6);
     /* alpha: MODULATE of texture 1 (luminance: 1) and previous (unit 0 kept Af = 0.25) */
     CHECK_NEAR(b->color[3][0], 0.25, 1e-6);
+    /* An object parameter change alone (min filter, same object) is picked up by the key. */
+    ctx->tex.unit[1].env_mode = GL_MODULATE;
+    ctx->tex.active_mask = 1;
+    sgl_texture_block(ctx, b);
+    CHECK_NEAR(b->color[0][0], 80 / 255.0, 1e-6);
+    o.min_filter = GL_NEAREST; /* no mipmapping: level 0 everywhere */
+    sgl_texture_block(ctx, b);
+    CHECK_NEAR(b->color[0][0], 0.0, 1e-6);
+    /* Partial rows: only rows row0..row1 are written; quads without live fragments get 0, and a
+     * crossbar source on a disabled unit reads 0. */
+    for (int p = 0; p < 64; p++)
+        for (int c = 0; c < 4; c++)
+            b->color[c][p] = 0.75f;
+    b->row0 = 2;
+    b->row1 = 3;
+    b->mask = 1ull << (2 * 8 + 4); /* one fragment: quad (4, 2) */
+    ctx->tex.unit[0].env_mode = GL_COMBINE;
+    ctx->tex.unit[0].combine.mode_rgb = GL_ADD;
+    ctx->tex.unit[0].combine.source_rgb[0] = GL_TEXTURE;
+    ctx->tex.unit[0].combine.source_rgb[1] = GL_TEXTURE2; /* unit 2 is disabled */
+    ctx->tex.unit[0].combine.operand_rgb[1] = GL_SRC_COLOR;
+    sgl_texture_block(ctx, b);
+    CHECK_NEAR(b->color[0][2 * 8 + 4], 0.0, 1e-6);  /* level 0 red 0 + zero */
+    CHECK_NEAR(b->color[0][2 * 8 + 0], 0.0, 1e-6);  /* dead quad: texture 0 + zero */
+    CHECK_NEAR(b->color[0][0], 0.75, 1e-6);         /* row 0 is outside row0..row1 */
+    CHECK_NEAR(b->color[0][7 * 8], 0.75, 1e-6);
     obj_free(&o);
     obj_free(&o1);
     free(b);
@@ -722,12 +748,14 @@ static void check_fast_bilinear(void)
 {
     static const GLenum wraps[2] = {GL_REPEAT, GL_CLAMP_TO_EDGE};
     sgl_frag_block *b = calloc(1, sizeof *b);
-    for (int w = 0; w < 2; w++) {
+    /* w = 0, 1: LINEAR; w = 2, 3: NEAREST, whose fast path must pick the very same texels. */
+    for (int w = 0; w < 4; w++) {
+        bool nearest = w >= 2;
         sgl_texture_object o;
         obj_defaults(&o, GL_TEXTURE_2D);
         obj_level(&o, 0, 16, 8, 0, GL_RGBA);
-        o.min_filter = o.mag_filter = GL_LINEAR;
-        o.wrap_s = o.wrap_t = wraps[w];
+        o.min_filter = o.mag_filter = nearest ? GL_NEAREST : GL_LINEAR;
+        o.wrap_s = o.wrap_t = wraps[w % 2];
         sgl_tex_sampler fast, slow;
         sgl_tex_sampler_init(&fast, &o, 1, 0);
         sgl_tex_sampler_init(&slow, &o, 1, 0);
@@ -760,8 +788,9 @@ static void check_fast_bilinear(void)
                 n++;
             }
         }
-        CHECKF(maxd <= 2.0 / 255 + 1e-6, "wrap %#x: fast path off by %g (%g/255) over %d",
-               wraps[w], maxd, maxd * 255, n);
+        CHECKF(maxd <= (nearest ? 0.0 : 2.0 / 255 + 1e-6),
+               "wrap %#x %s: fast path off by %g (%g/255) over %d", wraps[w % 2],
+               nearest ? "NEAREST" : "LINEAR", maxd, maxd * 255, n);
         obj_free(&o);
     }
     free(b);
