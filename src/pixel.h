@@ -80,6 +80,7 @@ void sgl_pack_depth(const sgl_pixel_store *ps, int width, int height, GLenum typ
 
 /* ---- Pixel transfer (spec 3.6.5) ------------------------------------------------------------------ */
 
+/* Initial pixel transfer and zoom, raster position and accumulation clear value (state.c). */
 void sgl_pixel_state_init(sgl_context *ctx);
 /* Whether scale/bias would change colour values (1 and 0 everywhere: a no-op). */
 bool sgl_pixel_transfer_rgba_active(const sgl_context *ctx);

@@ -13,9 +13,12 @@
  * zoom): image column n covers the window interval between o + z n and o + z (n + 1); a pixel is
  * covered when its centre lies in that interval, taken half-open [low, high), the polygon rule
  * that llvmpipe applies to the textured quad Mesa draws for glDrawPixels (left/bottom edges are
- * inside). map[k] gets the image column of window pixel lo + k, -1 when the centre falls in no
- * column (cannot happen inside [lo, hi) but kept exact for negative zoom). Returns false when
- * nothing of the axis lies in [clip0, clip1). */
+ * inside). The column is floor((centre - o) / z) in double. Where a centre lies exactly on a
+ * boundary between two columns (zooms such as 1.5 from an integer origin), llvmpipe's float
+ * texture coordinates decide either way; we take the column the division gives. map[k] gets
+ * the image column of window pixel lo + k, -1 when the centre falls in no column. Returns false
+ * when nothing of the axis lies in [clip0, clip1) (or the scratch allocation failed, which
+ * records GL_OUT_OF_MEMORY). */
 static bool axis_map(double o, double z, int n, int clip0, int clip1, int *lo, int *hi,
                      int **map, sgl_context *ctx, int which)
 {

@@ -368,8 +368,11 @@ static void draw_bitmap(sgl_context *ctx, int width, int height, float xorig, fl
 GLenum sgl_pixels_list_image(sgl_context *ctx, int kind, GLsizei w, GLsizei h, GLenum format,
                              GLenum type, const GLvoid *pixels, size_t *words)
 {
-    (void)ctx;
     *words = 0;
+    /* Compiled with GL_COMPILE_AND_EXECUTE between glBegin and glEnd: the call fails now, and
+     * the list keeps that error instead of reading an image the program need not provide. */
+    if (SGL_INSIDE_BEGIN_END(ctx))
+        return GL_INVALID_OPERATION;
     if (w < 0 || h < 0)
         return GL_INVALID_VALUE;
     if (kind == 0) {

@@ -47,13 +47,14 @@ set(GLUT_PROGRAMS
   "timer 8 -"
   "shapes 2 x,w"
   "shapes_ext 2 x,w"
+  "bitmap_text 2 a,b"
 )
 # Waiting:
-# - bitmap_text, font_glyphs: softgl-glut's glyphs differ from freeglut's in 8x13 ' * - B D `
-#   and in 9x15 $ ' * 7 B D E F ` (bitmap_text: PSNR 32.4 dB; every other glyph is identical);
+# - font_glyphs: softgl-glut's glyphs differ from freeglut's in 8x13 ' * - B D ` and in 9x15
+#   $ ' * 7 B D E F ` (every other glyph is identical; glut_backend.fonts pins that set);
 #   Debian's xfonts-traditional does not restore them (see tools/gen_glut_fonts.py).
+#   bitmap_text leaves those glyphs out of its strings.
 set(GLUT_PROGRAMS_WAITING
-  "bitmap_text 2 a,b"
   "font_glyphs 1 -"
 )
 option(SOFTGL_GLUT_ALL_PROGRAMS "tests/glut: also run the programs still waiting for features" OFF)

@@ -1,7 +1,13 @@
 /* bitmap_text.c - bitmap text with the GLUT fonts: lines in GLUT_BITMAP_8_BY_13 and
  * GLUT_BITMAP_9_BY_15 placed with glRasterPos2i in a pixel-exact orthographic projection, in
  * several colours, with a box around each line sized by glutBitmapWidth. Each key typed
- * (scripted) is appended to the last line. */
+ * (scripted) is appended to the last line.
+ *
+ * The strings leave out the 10 ASCII glyphs whose shape differs between the public-domain X11
+ * misc-fixed fonts softgl-glut ships and freeglut's older copies of them (' * - $ 7 B D E F `;
+ * tests/glut_backend/fonts_expected.txt pins that exact set, and font_glyphs draws all 95), so
+ * this comparison with freeglut checks placement, advance, colour and clipping of every other
+ * glyph. */
 #include <GL/glut.h>
 #include <string.h>
 
@@ -37,8 +43,8 @@ static void display(void)
     glClear(GL_COLOR_BUFFER_BIT);
     line(GLUT_BITMAP_8_BY_13, 10, 220, "Hello, GLUT 8x13!", 1, 1, 1);
     line(GLUT_BITMAP_9_BY_15, 10, 190, "9x15: {fox} [jumps]", 1, 0.8f, 0.2f);
-    line(GLUT_BITMAP_8_BY_13, 10, 160, "0123456789 +-*/=<>", 0.3f, 1, 0.4f);
-    line(GLUT_BITMAP_9_BY_15, 10, 130, "ABCDEFGHIJKLMNOPQRSTU", 0.5f, 0.7f, 1);
+    line(GLUT_BITMAP_8_BY_13, 10, 160, "0123456 89 +/=<>", 0.3f, 1, 0.4f);
+    line(GLUT_BITMAP_9_BY_15, 10, 130, "ACGHIJKLMNOPQRSTUVWXYZ", 0.5f, 0.7f, 1);
     line(GLUT_BITMAP_8_BY_13, 10, 100, "the quick brown fox", 1, 0.4f, 0.4f);
     line(GLUT_BITMAP_9_BY_15, 10, 40, typed, 1, 1, 1);
     glutSwapBuffers();

@@ -48,7 +48,7 @@ static void draw(int w, int h)
                 glBlendFunc(pairs[c][0], pairs[c][1]);
             } else {
                 glEnable(GL_COLOR_LOGIC_OP);
-                glLogicOp(GL_AND + (GLenum)c * 2); /* AND, COPY(skipped: +2), ... */
+                glLogicOp(GL_AND + (GLenum)c * 2); /* AND, COPY, NOOP, OR, EQUIV, OR_REVERSE */
             }
             ramp(x0 + 4, y0 + 4, x1 - 4, y1 - 4, s0, s1, 1);
         }
