@@ -125,19 +125,19 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/softglConfig.cmake
         ${CMAKE_CURRENT_BINARY_DIR}/softglConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/softgl)
 
-# ---- the example program (the README's main job until the command-line tools exist) ----
+# ---- the example programs (the README's main job until the command-line tools exist) ----
 find_package(PNG)
 if(PNG_FOUND)
   add_executable(lit_scene examples/lit_scene.c)
   target_link_libraries(lit_scene PRIVATE softgl PNG::PNG)
-  # Projected planar shadows through the stencil buffer (frag helper)
+  # Projected planar shadows through the stencil buffer
   add_executable(planar_shadow examples/planar_shadow.c)
   target_link_libraries(planar_shadow PRIVATE softgl PNG::PNG m)
-  # Gouraud against per-pixel (GL_WIN_phong_shading) shading, side by side (texgen helper)
+  # Gouraud against per-pixel (GL_WIN_phong_shading) shading, side by side
   add_executable(phong_example examples/phong.c)
   set_target_properties(phong_example PROPERTIES OUTPUT_NAME phong)
   target_link_libraries(phong_example PRIVATE softgl PNG::PNG)
-  # Shadows from a depth texture: glCopyTexImage2D, EYE_LINEAR texgen, depth compare (texsample)
+  # Shadows from a depth texture: glCopyTexImage2D, EYE_LINEAR texgen, depth compare
   add_executable(shadow_map examples/shadow_map.c)
   target_link_libraries(shadow_map PRIVATE softgl PNG::PNG m)
 endif()

@@ -16,6 +16,8 @@
 
 #include "array.h"
 #include "attrib.h"
+#include "fragops.h"
+#include "pixels.h"
 
 #include <assert.h>
 #include <stdint.h>
@@ -41,6 +43,10 @@ enum {
                           internal format or x offset, y offset, width, height, border, stored
                           format, data index of the floats (UINT32_MAX: pixels NULL) */
     SGL_OP_PRIORITIZE, /* glPrioritizeTextures: n, data index of n names then n priorities */
+    SGL_OP_PIXELS,     /* api_pixels.c: kind (0 glDrawPixels, 1 glBitmap), width, height,
+                          format, xorig, yorig, xmove, ymove, data index of the unpacked image
+                          (UINT32_MAX: none; sgl_pixels_list_replay) */
+    SGL_OP_STIPPLE,    /* glPolygonStipple: data index of the 32 unpacked rows */
     SGL_OP_COUNT
 };
 
@@ -554,6 +560,54 @@ void sgl_dlist_save_MultiDrawElements(sgl_context *ctx, GLenum mode, const GLsiz
         sgl_dlist_save_DrawElements(ctx, mode, count[i], type, indices[i]);
 }
 
+/* ---- Pixel rectangles (api_pixels.c) ----------------------------------------------------------- */
+
+static void save_pixels(sgl_context *ctx, int kind, GLsizei width, GLsizei height, GLenum format,
+                        GLenum type, const float args[4], const GLvoid *pixels)
+{
+    size_t words;
+    GLenum err = sgl_pixels_list_image(ctx, kind, width, height, format, type, pixels, &words);
+    if (err != GL_NO_ERROR) {
+        save_error(ctx, err);
+        return;
+    }
+    if (words > (size_t)UINT32_MAX - 1) {
+        build_fail(ctx);
+        return;
+    }
+    sgl_dlist_word *w = node(ctx, SGL_OP_PIXELS, 9);
+    if (!w)
+        return;
+    w[1].u = (GLuint)kind;
+    w[2].i = width;
+    w[3].i = height;
+    w[4].u = format;
+    for (int i = 0; i < 4; i++)
+        w[5 + i].f = args ? args[i] : 0.0f;
+    w[9].u = UINT32_MAX;
+    if (words == 0)
+        return;
+    sgl_dlist_word idx;
+    sgl_dlist_word *d = data(ctx, words, &idx);
+    if (!d)
+        return;
+    w[9] = idx; /* node() may not move: w points into the code array */
+    sgl_pixels_list_unpack(ctx, kind, width, height, format, type, pixels, &d[0].f);
+}
+
+void sgl_dlist_save_DrawPixels(sgl_context *ctx, GLsizei width, GLsizei height, GLenum format,
+                               GLenum type, const GLvoid *pixels)
+{
+    save_pixels(ctx, 0, width, height, format, type, NULL, pixels);
+}
+
+void sgl_dlist_save_Bitmap(sgl_context *ctx, GLsizei width, GLsizei height, GLfloat xorig,
+                           GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap)
+{
+    const float args[4] = {xorig, yorig, xmove, ymove};
+    save_pixels(ctx, 1, width, height, 0, 0, args, bitmap);
+}
+
 /* ---- Texture images (api_texture.c) ------------------------------------------------------------ */
 
 static void save_tex_image(sgl_context *ctx, int kind, GLenum target, GLint level, GLint a,
@@ -625,6 +679,22 @@ void sgl_dlist_save_TexSubImage2D(sgl_context *ctx, GLenum target, GLint level, 
 {
     save_tex_image(ctx, 3, target, level, xoffset, yoffset, width, height, 0, format, type,
                    pixels);
+}
+
+void sgl_dlist_save_PolygonStipple(sgl_context *ctx, const GLubyte *mask)
+{
+    if (!mask)
+        return; /* glPolygonStipple(NULL) does nothing */
+    uint32_t rows[32];
+    sgl_polygon_stipple_unpack(ctx, mask, rows);
+    sgl_dlist_word *w = node(ctx, SGL_OP_STIPPLE, 1);
+    if (!w)
+        return;
+    sgl_dlist_word *d = data(ctx, 32, &w[1]);
+    if (!d)
+        return;
+    for (int j = 0; j < 32; j++)
+        d[j].u = rows[j];
 }
 
 void sgl_dlist_save_PrioritizeTextures(sgl_context *ctx, GLsizei n, const GLuint *textures,
@@ -723,12 +793,27 @@ static void replay(sgl_context *ctx, const sgl_dlist_word *code, size_t len,
             replay_arrays(ctx, p, d);
             p += 5;
             break;
+        case SGL_OP_PIXELS: { /* api_pixels.c */
+            const float args[4] = {p[5].f, p[6].f, p[7].f, p[8].f};
+            sgl_pixels_list_replay(ctx, (int)p[1].u, p[2].i, p[3].i, p[4].u, args,
+                                   p[9].u == UINT32_MAX ? NULL : &d[p[9].u].f);
+            p += 10;
+            break;
+        }
         case SGL_OP_TEX_IMAGE: /* api_texture.c */
             sgl_tex_list_replay(ctx, (int)p[1].u, p[2].u, p[3].i, p[4].i, p[5].i, p[6].i,
                                 p[7].i, p[8].i, p[9].u,
                                 p[10].u == UINT32_MAX ? NULL : &d[p[10].u].f);
             p += 11;
             break;
+        case SGL_OP_STIPPLE: {
+            uint32_t rows[32];
+            for (int j = 0; j < 32; j++)
+                rows[j] = d[p[1].u + (GLuint)j].u;
+            sgl_polygon_stipple_set(ctx, rows);
+            p += 2;
+            break;
+        }
         case SGL_OP_PRIORITIZE: {
             GLsizei n = (GLsizei)p[1].u;
             glPrioritizeTextures(n, &d[p[2].u].u, &d[p[2].u + (GLuint)n].f);

@@ -273,8 +273,16 @@ void sgl_dlist_save_TexSubImage1D(sgl_context *ctx, GLenum target, GLint level, 
 void sgl_dlist_save_TexSubImage2D(sgl_context *ctx, GLenum target, GLint level, GLint xoffset,
                                   GLint yoffset, GLsizei width, GLsizei height, GLenum format,
                                   GLenum type, const GLvoid *pixels);
+/* glPolygonStipple: the pattern is unpacked with the pixel store in effect at compile time. */
+void sgl_dlist_save_PolygonStipple(sgl_context *ctx, const GLubyte *mask);
 void sgl_dlist_save_PrioritizeTextures(sgl_context *ctx, GLsizei n, const GLuint *textures,
                                        const GLclampf *priorities);
+/* glDrawPixels and glBitmap are recorded with their image unpacked now (spec 5.4; the
+ * sgl_pixels_list_* helpers of pixels.h); argument errors are recorded for replay. */
+void sgl_dlist_save_DrawPixels(sgl_context *ctx, GLsizei width, GLsizei height, GLenum format,
+                               GLenum type, const GLvoid *pixels);
+void sgl_dlist_save_Bitmap(sgl_context *ctx, GLsizei width, GLsizei height, GLfloat xorig,
+                           GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap);
 
 /* ---- Execution and state (api_dlist.c, attrib.h) ------------------------------------------- */
 

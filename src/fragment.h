@@ -165,10 +165,8 @@ struct sgl_raster_state {
     int stip_factor;            /* glLineStipple repeat factor, 1..256 */
     uint16_t stip_pattern;
     /* Line stipple counter (spec 3.4.2): carried from one segment of a strip or loop to the next,
-     * reset for a line that does not start where the previous one ended (raster_line.c). */
+     * reset by primitive assembly through sgl_raster_stipple_reset (raster_line.c). */
     uint32_t stip_counter;
-    const sgl_vertex *stip_last; /* end vertex of the previous line */
-    const sgl_vertex *stip_first; /* start vertex of the first line of the current chain */
     /* The colour stages (fragment.c) */
     bool color_early;           /* colour before the stencil/depth tests (the alpha test reads it) */
     bool phong, texture, color_sum; /* stages of the colour computation that run */

@@ -56,4 +56,10 @@ uint32_t sgl_logic_op(GLenum op, uint32_t s, uint32_t d);
 /* Stencil operation on an 8-bit value with reference ref (spec 4.1.5). */
 uint8_t sgl_stencil_op(GLenum op, uint8_t v, uint8_t ref);
 
+/* glPolygonStipple's pattern: the 32x32 bitmap mask read through the unpack pixel store into
+ * rows[j] (bit i = window x mod 32 == i), and installed (api_fragment.c). Display lists unpack
+ * at compile time and install at replay (spec 5.4). */
+void sgl_polygon_stipple_unpack(const sgl_context *ctx, const GLubyte *mask, uint32_t rows[32]);
+void sgl_polygon_stipple_set(sgl_context *ctx, const uint32_t rows[32]);
+
 #endif

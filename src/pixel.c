@@ -160,7 +160,7 @@ size_t sgl_pixel_row_bytes(const sgl_pixel_store *ps, int width, GLenum format, 
 
 static uint32_t load_elem(const uint8_t *p, int bytes, bool swap)
 {
-    uint8_t b[4];
+    uint8_t b[4] = {0, 0, 0, 0}; /* bytes is 1, 2 or 4; zeroed so the compiler can see it */
     for (int i = 0; i < bytes; i++)
         b[i] = swap ? p[bytes - 1 - i] : p[i];
     if (bytes == 1)
@@ -260,7 +260,7 @@ static void unpack_image(const sgl_pixel_store *ps, int width, int height, const
     for (int y = 0; y < height; y++) {
         const uint8_t *row = base + (size_t)y * L.row_bytes;
         for (int x = 0; x < width; x++) {
-            comp_val c[4];
+            comp_val c[4] = {{0}};
             size_t px = L.skip_pixels + (size_t)x;
             if (t->bytes == 0) { /* GL_BITMAP (index formats only) */
                 uint8_t byte = row[px / 8];

@@ -113,6 +113,7 @@ static void render_polygon(sgl_context *ctx, sgl_vertex *const *v, int n, const 
             emit_triangle(ctx, v[0], v[i], v[i + 1], &pa);
         break;
     case GL_LINE:
+        sgl_raster_stipple_reset(ctx);
         for (int i = 0; i < n; i++)
             if (v[i]->edge)
                 emit_line(ctx, v[i], v[(i + 1) % n], &pa);
@@ -201,14 +202,20 @@ void sgl_prim_draw_part(sgl_context *ctx, GLenum mode, const sgl_vertex *verts,
             point(ctx, V(i));
         break;
     case GL_LINES:
-        for (int i = 0; i + 1 < count; i += 2)
+        for (int i = 0; i + 1 < count; i += 2) {
+            sgl_raster_stipple_reset(ctx);
             line(ctx, V(i), V(i + 1));
+        }
         break;
     case GL_LINE_STRIP:
+        if (!continued)
+            sgl_raster_stipple_reset(ctx);
         for (int i = 0; i + 1 < count; i++)
             line(ctx, V(i), V(i + 1));
         break;
     case GL_LINE_LOOP:
+        if (!continued)
+            sgl_raster_stipple_reset(ctx);
         for (int i = 0; i + 1 < count; i++)
             line(ctx, V(i), V(i + 1));
         if (count >= 2)

@@ -22,6 +22,9 @@ void sgl_raster_triangle(sgl_context *ctx, const sgl_vertex *v0, const sgl_verte
 void sgl_raster_line(sgl_context *ctx, const sgl_vertex *v0, const sgl_vertex *v1,
                      const sgl_prim_attr *pa);
 void sgl_raster_point(sgl_context *ctx, const sgl_vertex *v, const sgl_prim_attr *pa);
+/* Restart the line stipple pattern (spec 3.4.2): called by primitive assembly before each
+ * independent line, strip, loop and polygon outline. */
+void sgl_raster_stipple_reset(sgl_context *ctx);
 
 /* Called by sgl_validate() when SGL_DIRTY_RASTER is set: pick specialized span functions. */
 void sgl_raster_validate(sgl_context *ctx);

@@ -82,23 +82,14 @@ void sgl_raster_line(sgl_context *ctx, const sgl_vertex *v0, const sgl_vertex *v
         last = -f - 1;
     }
     /* Line stipple (spec 3.4.2): the counter advances by one per pixel along the major axis
-     * from the first vertex; it carries over from one segment to the next of a strip or loop
-     * (recognized as a line starting at the vertex the previous one ended at, the same
-     * sgl_vertex, unless that chain closed a loop there) and restarts at 0 for any other line,
-     * which is every line of GL_LINES and the first of each glBegin. (Indexed GL_LINES that
-     * reuse the previous end vertex continue the pattern; llvmpipe restarts it.) A zero-length
-     * or empty line does not advance it. */
+     * from the first vertex and carries over from one segment to the next; primitive assembly
+     * resets it (sgl_raster_stipple_reset) for every line of GL_LINES, at the start of each
+     * strip or loop, and for each polygon drawn in GL_LINE mode. A zero-length or empty line
+     * does not advance it. */
     struct sgl_raster_state *rs = ctx->raster;
     sgl_setup *s = &ctx->raster->setup;
     s->line_stipple = rs->line_stipple;
     s->poly_stipple = false;
-    if (rs->line_stipple) {
-        if (v0 != rs->stip_last || rs->stip_last == rs->stip_first) {
-            rs->stip_counter = 0;
-            rs->stip_first = v0;
-        }
-        rs->stip_last = v1;
-    }
     if (first > last)
         return;
     if (rs->line_stipple) {
@@ -156,4 +147,10 @@ void sgl_raster_line(sgl_context *ctx, const sgl_vertex *v0, const sgl_vertex *v
     }
     sgl_setup_planes_line(ctx, s, v0, v1, pu0, pu1 - pu0, xmajor, pa);
     sgl_raster_traverse(ctx, s);
+}
+
+void sgl_raster_stipple_reset(sgl_context *ctx)
+{
+    if (ctx->raster)
+        ctx->raster->stip_counter = 0;
 }

@@ -491,8 +491,8 @@ static bool restore_multisample(sgl_context *ctx, const void *in)
 #define GROUP(bit, type, name) { bit, sizeof(type), save_##name, restore_##name }
 
 /* Restore order is table order. Groups not listed (GL_PIXEL_MODE_BIT, GL_LIST_BIT,
- * GL_ACCUM_BUFFER_BIT, GL_POLYGON_STIPPLE_BIT) have no state yet: their bits are accepted and
- * save nothing. */
+ * GL_ACCUM_BUFFER_BIT) have no state yet: their bits are accepted and save nothing. A bit may
+ * have several rows (GL_FOG_BIT: its enables and, from api_fragment.c, its parameters). */
 static const group server_groups[] = {
     GROUP(GL_ENABLE_BIT, enable_attr, enable),
     GROUP(GL_CURRENT_BIT, current_attr, current),

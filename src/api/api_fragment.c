@@ -436,20 +436,38 @@ bool sgl_fragops_restore_stipple(sgl_context *ctx, const void *in)
  * pixel store: alignment, row length, skips, GL_UNPACK_LSB_FIRST); bit i of row j becomes bit
  * i of polygon_stipple_pattern[j], row 0 the first row in memory, which covers window rows
  * y = 0 mod 32. Not recorded in display lists yet: compiled, the call executes at once. */
-void GLAPIENTRY glPolygonStipple(const GLubyte *mask)
+void sgl_polygon_stipple_unpack(const sgl_context *ctx, const GLubyte *mask, uint32_t rows[32])
 {
-    PRELUDE(ctx);
-    if (!mask)
-        return;
     uint8_t bits[32 * 32];
     sgl_unpack_bitmap(&ctx->unpack, 32, 32, mask, bits);
     for (int j = 0; j < 32; j++) {
         uint32_t row = 0;
         for (int i = 0; i < 32; i++)
             row |= (uint32_t)(bits[j * 32 + i] & 1u) << i;
-        ctx->polygon_stipple_pattern[j] = row;
+        rows[j] = row;
     }
+}
+
+void sgl_polygon_stipple_set(sgl_context *ctx, const uint32_t rows[32])
+{
+    if (SGL_INSIDE_BEGIN_END(ctx)) {
+        sgl_error(ctx, GL_INVALID_OPERATION); /* a list replayed between glBegin and glEnd */
+        return;
+    }
+    memcpy(ctx->polygon_stipple_pattern, rows, sizeof ctx->polygon_stipple_pattern);
     ctx->dirty |= SGL_DIRTY_RASTER;
+}
+
+void GLAPIENTRY glPolygonStipple(const GLubyte *mask)
+{
+    SGL_GET_CONTEXT(ctx);
+    SGL_SAVE(ctx, PolygonStipple, mask);
+    SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
+    if (!mask)
+        return;
+    uint32_t rows[32];
+    sgl_polygon_stipple_unpack(ctx, mask, rows);
+    sgl_polygon_stipple_set(ctx, rows);
 }
 
 /* Packed back through the pack pixel store, as glReadPixels would store a GL_COLOR_INDEX /

@@ -9,6 +9,7 @@
 #include "../pixel.h"
 #include "../pixels.h"
 #include "../raster.h"
+#include "../select.h"
 
 #include <GL/osmesa.h>
 #include <math.h>
@@ -24,6 +25,10 @@ void GLAPIENTRY glClear(GLbitfield mask)
         sgl_error(ctx, GL_INVALID_VALUE);
         return;
     }
+    /* Selection and feedback produce no framebuffer writes (spec 5.2, 5.3); Mesa skips glClear
+     * in both modes too. */
+    if (ctx->render_mode != GL_RENDER)
+        return;
     sgl_fb_clear(ctx, mask);
 }
 
@@ -249,17 +254,6 @@ static void *image_alloc(sgl_context *ctx, size_t n, size_t s)
     return p;
 }
 
-/* Display lists: glDrawPixels and glBitmap store the unpacked image at compile time (spec 5.4),
- * which needs a save function with out-of-line data in dlist.c; the helpers are here
- * (sgl_pixels_list_*, pixels.h), the dlist.c side is not written yet. Until it is, the two
- * calls are neither recorded nor executed in GL_COMPILE mode, and only executed in
- * GL_COMPILE_AND_EXECUTE mode. */
-#define SGL_SKIP_IN_COMPILE(ctx)                                                                  \
-    do {                                                                                          \
-        if ((ctx)->list_compiling && !(ctx)->list_execute)                                        \
-            return;                                                                               \
-    } while (0)
-
 /* Words of the unpacked form of a w x h image of format (unpack_image below): 4 floats per
  * pixel for colour formats, 1 for depth and stencil (indices stored as their uint32 bits); 0
  * when that overflows. */
@@ -331,7 +325,7 @@ void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenu
                              const GLvoid *pixels)
 {
     SGL_GET_CONTEXT(ctx);
-    SGL_SKIP_IN_COMPILE(ctx);
+    SGL_SAVE(ctx, DrawPixels, width, height, format, type, pixels);
     SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
     /* Error order as Mesa: size, then format/type (sgl_unpack_check), then buffers. */
     if (width < 0 || height < 0) {
@@ -345,8 +339,15 @@ void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenu
     }
     if (!draw_pixels_allowed(ctx, format))
         return;
-    /* An invalid raster position draws nothing (spec 3.6.4); so does a missing image. */
-    if (!ctx->raster_pos.valid || width == 0 || height == 0 || !pixels || !ctx->fb.color)
+    /* An invalid raster position draws nothing (spec 3.6.4); so does a missing image. In
+     * selection and feedback modes the rectangle is a hit / a GL_DRAW_PIXEL_TOKEN instead. */
+    if (!ctx->raster_pos.valid)
+        return;
+    if (ctx->render_mode != GL_RENDER) {
+        sgl_select_raster_hit(ctx, GL_DRAW_PIXEL_TOKEN);
+        return;
+    }
+    if (width == 0 || height == 0 || !pixels || !ctx->fb.color)
         return;
     size_t words = image_words(format, (size_t)width * (size_t)height);
     void *img = words ? image_alloc(ctx, words, sizeof(float)) : NULL;
@@ -360,7 +361,7 @@ void GLAPIENTRY glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenu
     sgl_free(img);
 }
 
-/* ---- glDrawPixels and glBitmap in display lists -------------------------------------------------- */
+/* ---- glDrawPixels and glBitmap in display lists (dlist.c: save_pixels) ---------------------------- */
 
 static void draw_bitmap(sgl_context *ctx, int width, int height, float xorig, float yorig,
                         const uint8_t *bits);
@@ -459,7 +460,13 @@ void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
         sgl_error(ctx, GL_INVALID_OPERATION);
         return;
     }
-    if (!ctx->raster_pos.valid || !ctx->fb.color)
+    if (!ctx->raster_pos.valid)
+        return;
+    if (ctx->render_mode != GL_RENDER) {
+        sgl_select_raster_hit(ctx, GL_COPY_PIXEL_TOKEN);
+        return;
+    }
+    if (!ctx->fb.color)
         return;
     /* Source pixels outside the framebuffer are undefined (spec 4.3.3); like Mesa, the source
      * rectangle is clipped to the framebuffer and the destination moved with it. The whole
@@ -538,7 +545,7 @@ void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat y
                          GLfloat xmove, GLfloat ymove, const GLubyte *bitmap)
 {
     SGL_GET_CONTEXT(ctx);
-    SGL_SKIP_IN_COMPILE(ctx);
+    SGL_SAVE(ctx, Bitmap, width, height, xorig, yorig, xmove, ymove, bitmap);
     SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
     if (width < 0 || height < 0) {
         sgl_error(ctx, GL_INVALID_VALUE);
@@ -549,7 +556,9 @@ void GLAPIENTRY glBitmap(GLsizei width, GLsizei height, GLfloat xorig, GLfloat y
     struct sgl_raster_pos *rp = &ctx->raster_pos;
     if (!rp->valid)
         return;
-    if (bitmap && width > 0 && height > 0 && ctx->fb.color) {
+    if (ctx->render_mode != GL_RENDER)
+        sgl_select_raster_hit(ctx, GL_BITMAP_TOKEN); /* still moves the position, as Mesa */
+    else if (bitmap && width > 0 && height > 0 && ctx->fb.color) {
         uint8_t *bits = image_alloc(ctx, (size_t)width * (size_t)height, 1);
         if (!bits)
             return;

@@ -4,6 +4,7 @@
 #include "../context.h"
 #include "../dlist.h"
 #include "../light.h"
+#include "../select.h"
 #include "../vertex.h"
 
 #include <math.h>
@@ -94,6 +95,8 @@ void GLAPIENTRY glRasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w)
     SGL_SAVE(ctx, RasterPos4f, x, y, z, w);
     SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
     raster_pos(ctx, x, y, z, w);
+    if (ctx->raster_pos.valid)
+        sgl_select_raster_hit(ctx, 0); /* a valid raster position is a selection hit (5.2) */
 }
 
 /* Every other form converts to float (Mesa does the same; integers are not normalized). */
@@ -165,6 +168,7 @@ void GLAPIENTRY glWindowPos3f(GLfloat x, GLfloat y, GLfloat z)
     SGL_SAVE(ctx, WindowPos3f, x, y, z);
     SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
     window_pos(ctx, x, y, z);
+    sgl_select_raster_hit(ctx, 0); /* always valid, so always a hit in selection mode */
 }
 
 void GLAPIENTRY glWindowPos2s(GLshort x, GLshort y) { glWindowPos3f(x, y, 0.0f); }

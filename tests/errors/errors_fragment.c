@@ -80,6 +80,8 @@ static void alpha_stencil(void)
 
     CHECK_GETI(GL_STENCIL_FUNC, GL_ALWAYS);
     CHECK_GETI(GL_STENCIL_REF, 0);
+    /* All ones of the 8-bit stencil buffer, like the write mask. */
+    CHECK_GETI(GL_STENCIL_VALUE_MASK, 255);
     CHECK_GETI(GL_STENCIL_FAIL, GL_KEEP);
     CHECK_GETI(GL_STENCIL_PASS_DEPTH_FAIL, GL_KEEP);
     CHECK_GETI(GL_STENCIL_PASS_DEPTH_PASS, GL_KEEP);

@@ -215,6 +215,51 @@ static void stack_and_lists(void)
     glRasterPos2f(0, 0);
 }
 
+/* glDrawPixels and glBitmap in lists: the image is unpacked when the list is compiled (a later
+ * change of the client memory or of the unpack store does not matter), drawn when it runs with
+ * the pixel transfer and raster position of then; argument errors are raised when it runs. */
+static void pixel_lists(void)
+{
+    GLubyte img[8] = { 255, 0, 0, 255, 0, 255, 0, 255 };
+    static const GLubyte bm[1] = { 0x80 };
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 1);
+    GLuint l = glGenLists(1);
+    glNewList(l, GL_COMPILE);
+    glWindowPos2i(3, 3);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, img); /* the green pixel (skipped 1) */
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0); /* client state: not listed, runs now */
+    glColor3f(0, 0, 1);
+    glWindowPos2i(5, 5);
+    glBitmap(1, 1, 0, 0, 2, 0, bm);
+    glBitmap(8, 8, 0, 0, 1, 1, NULL); /* moves only */
+    glDrawPixels(-1, 1, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glEndList();
+    /* Errors of listed commands are raised when the list runs (spec 5.4); Mesa 22.3.6 also
+     * reports GL_OUT_OF_MEMORY while compiling the negative-width glDrawPixels. */
+    GLenum compile_err = glGetError();
+    SPEC_ONLY(CHECK(compile_err == GL_NO_ERROR));
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    img[5] = 0; /* too late to change the listed image */
+    GLubyte p[4] = { 9, 9, 9, 9 };
+    glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    CHECK(p[0] == 0 && p[1] == 0); /* GL_COMPILE: nothing drawn yet */
+    glPixelTransferf(GL_RED_BIAS, 0.5f);
+    CHECK_ERR(GL_INVALID_VALUE, glCallList(l));
+    glPixelTransferf(GL_RED_BIAS, 0);
+    glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    CHECK(p[0] == 128 && p[1] == 255 && p[2] == 0);
+    glReadPixels(5, 5, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, p);
+    CHECK(p[0] == 0 && p[1] == 0 && p[2] == 255);
+    /* Spec 3.7: a NULL bitmap still moves the raster position; Mesa 22.3.6 skips the move
+     * when the NULL bitmap comes from a display list. */
+    SPEC_ONLY(CHECK_GETF(GL_CURRENT_RASTER_POSITION, 8, 6, 0, 1));
+    glDeleteLists(l, 1);
+    glColor3f(1, 1, 1);
+    glRasterPos2f(0, 0);
+}
+
 int main(void)
 {
     OSMesaContext ctx = t_setup();
@@ -224,6 +269,7 @@ int main(void)
     lighting();
     window_pos();
     stack_and_lists();
+    pixel_lists();
     t_teardown(ctx);
     return t_finish();
 }

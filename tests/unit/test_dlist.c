@@ -478,6 +478,39 @@ static void test_clear_replay(void)
     glClearColor(0, 0, 0, 0);
 }
 
+/* glPolygonStipple in a list is unpacked with the pixel store of compile time (spec 5.4): a
+ * pattern compiled with GL_UNPACK_LSB_FIRST reads back mirrored byte by byte after the store
+ * changes; GL_COMPILE leaves the current pattern alone until the list runs. */
+static void test_stipple_replay(void)
+{
+    GLubyte pat[128], back[128];
+    for (int i = 0; i < 128; i++)
+        pat[i] = (GLubyte)(i * 37 + 1);
+    GLuint list = glGenLists(1);
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+    glNewList(list, GL_COMPILE);
+    glPolygonStipple(pat);
+    glEndList();
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+    memset(back, 0, sizeof back);
+    glGetPolygonStipple(back);
+    CHECK(back[0] == 0xff && back[127] == 0xff); /* still the initial all-ones pattern */
+    glCallList(list);
+    glGetPolygonStipple(back); /* packed MSB first: each byte bit-reversed */
+    int same = 1;
+    for (int i = 0; i < 128; i++) {
+        unsigned r = 0;
+        for (int b = 0; b < 8; b++)
+            r |= ((pat[i] >> b) & 1u) << (7 - b);
+        same &= back[i] == r;
+    }
+    CHECK(same);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glDeleteLists(list, 1);
+    memset(pat, 0xff, sizeof pat);
+    glPolygonStipple(pat);
+}
+
 static void test_out_of_memory(void)
 {
     GLuint l = glGenLists(1);
@@ -550,6 +583,7 @@ int main(void)
     test_light_replay();
     test_draw_replay();
     test_clear_replay();
+    test_stipple_replay();
     test_out_of_memory();
     test_out_of_memory_names();
     CHECK(glGetError() == GL_NO_ERROR);
