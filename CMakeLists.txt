@@ -128,16 +128,19 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/softglConfig.cmake
 # ---- the example programs (the README's main job until the command-line tools exist) ----
 find_package(PNG)
 if(PNG_FOUND)
+  # Argument parsing, the OSMesa context and PNG output, shared by every example.
+  add_library(softgl_example STATIC examples/example.c)
+  target_link_libraries(softgl_example PUBLIC softgl PNG::PNG)
   add_executable(lit_scene examples/lit_scene.c)
-  target_link_libraries(lit_scene PRIVATE softgl PNG::PNG)
+  target_link_libraries(lit_scene PRIVATE softgl_example m)
   # Projected planar shadows through the stencil buffer
   add_executable(planar_shadow examples/planar_shadow.c)
-  target_link_libraries(planar_shadow PRIVATE softgl PNG::PNG m)
+  target_link_libraries(planar_shadow PRIVATE softgl_example m)
   # Gouraud against per-pixel (GL_WIN_phong_shading) shading, side by side
   add_executable(phong_example examples/phong.c)
   set_target_properties(phong_example PROPERTIES OUTPUT_NAME phong)
-  target_link_libraries(phong_example PRIVATE softgl PNG::PNG)
+  target_link_libraries(phong_example PRIVATE softgl_example m)
   # Shadows from a depth texture: glCopyTexImage2D, EYE_LINEAR texgen, depth compare
   add_executable(shadow_map examples/shadow_map.c)
-  target_link_libraries(shadow_map PRIVATE softgl PNG::PNG m)
+  target_link_libraries(shadow_map PRIVATE softgl_example m)
 endif()

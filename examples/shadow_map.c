@@ -13,10 +13,11 @@
  * Only OpenGL 1.x and OSMesa, so the same source builds against Mesa's OSMesa too:
  *     cc shadow_map.c $(pkg-config --cflags --libs softgl) -lpng -lm -o shadow_map
  * Usage: shadow_map [OUTPUT.png] [WIDTHxHEIGHT]   (default shadow_map.png, 800x600) */
+#include "example.h"
+
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <math.h>
-#include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -234,52 +235,15 @@ static void draw_scene(int w, int h)
     glFinish();
 }
 
-static int write_png(const char *path, const unsigned char *rgba, int w, int h)
+static int draw_frame(int w, int h)
 {
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        perror(path);
-        return 1;
-    }
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-    png_infop info = png ? png_create_info_struct(png) : NULL;
-    if (!png || !info || setjmp(png_jmpbuf(png))) {
-        fprintf(stderr, "%s: cannot write PNG\n", path);
-        png_destroy_write_struct(&png, &info);
-        fclose(f);
-        return 1;
-    }
-    png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGBA,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    for (int y = h - 1; y >= 0; y--) /* OSMesa rows are bottom-up, PNG rows top-down */
-        png_write_row(png, rgba + (size_t)y * (size_t)w * 4);
-    png_write_end(png, NULL);
-    png_destroy_write_struct(&png, &info);
-    return fclose(f) == 0 ? 0 : 1;
+    draw_scene(w, h);
+    return 0;
 }
 
 int main(int argc, char **argv)
 {
-    const char *out = argc > 1 ? argv[1] : "shadow_map.png";
-    int w = 800, h = 600;
-    if (argc > 2 && (sscanf(argv[2], "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 8192 ||
-                     h > 8192)) {
-        fprintf(stderr, "usage: %s [OUTPUT.png] [WIDTHxHEIGHT]\n", argv[0]);
-        return 2;
-    }
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-    unsigned char *buf = malloc((size_t)w * (size_t)h * 4);
-    if (!ctx || !buf || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, w, h)) {
-        fprintf(stderr, "cannot create an OSMesa context of %dx%d\n", w, h);
-        return 1;
-    }
-    draw_scene(w, h);
-    int rc = write_png(out, buf, w, h);
-    if (rc == 0)
-        printf("wrote %s (%dx%d) with %s\n", out, w, h, (const char *)glGetString(GL_RENDERER));
-    OSMesaDestroyContext(ctx);
-    free(buf);
-    return rc;
+    static const example ex = {"shadow_map.png", 800, 600, 1, 0, draw_frame,
+                               "shadows from a depth texture"};
+    return example_run(&ex, argc, argv);
 }
