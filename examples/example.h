@@ -13,6 +13,13 @@ typedef struct example {
     const char *what;           /* printed after "wrote FILE (WxH)" */
 } example;
 
+/* Geometry and materials the scenes share: a sphere of radius r as latitude quad strips, a
+ * torus around the z axis (tube radius r, ring radius R), both with per-vertex normals, and a
+ * front-and-back material of diffuse colour (r, g, b), ambient 0.3 of it, grey specular. */
+void ex_sphere(float r, int slices, int stacks);
+void ex_torus(float r, float R, int sides, int rings);
+void ex_material(float r, float g, float b, float spec, float shininess);
+
 /* The whole main(): returns the exit status (0, 1 on failure, 2 for bad usage). */
 int example_run(const example *ex, int argc, char **argv);
 

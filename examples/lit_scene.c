@@ -13,53 +13,6 @@
 
 #define PI 3.14159265358979323846
 
-/* A sphere of radius r as latitude quad strips with per-vertex normals. */
-static void sphere(float r, int slices, int stacks)
-{
-    for (int i = 0; i < stacks; i++) {
-        double t0 = PI * i / stacks - PI / 2, t1 = PI * (i + 1) / stacks - PI / 2;
-        glBegin(GL_QUAD_STRIP);
-        for (int j = 0; j <= slices; j++) {
-            double p = 2 * PI * j / slices;
-            for (int k = 1; k >= 0; k--) {
-                double t = k ? t1 : t0;
-                float x = (float)(cos(t) * cos(p)), y = (float)sin(t), z = (float)(cos(t) * sin(p));
-                glNormal3f(x, y, z);
-                glVertex3f(r * x, r * y, r * z);
-            }
-        }
-        glEnd();
-    }
-}
-
-/* A torus around the z axis: tube radius r, ring radius R. */
-static void torus(float r, float R, int sides, int rings)
-{
-    for (int i = 0; i < rings; i++) {
-        glBegin(GL_QUAD_STRIP);
-        for (int j = 0; j <= sides; j++) {
-            for (int k = 0; k <= 1; k++) {
-                double u = 2 * PI * (i + k) / rings, v = 2 * PI * j / sides;
-                float nx = (float)(cos(v) * cos(u)), ny = (float)(cos(v) * sin(u)), nz = (float)sin(v);
-                glNormal3f(nx, ny, nz);
-                glVertex3f((float)((R + r * cos(v)) * cos(u)), (float)((R + r * cos(v)) * sin(u)),
-                           r * nz);
-            }
-        }
-        glEnd();
-    }
-}
-
-static void material(float r, float g, float b, float spec, float shininess)
-{
-    GLfloat diffuse[4] = {r, g, b, 1}, ambient[4] = {r * 0.3f, g * 0.3f, b * 0.3f, 1};
-    GLfloat specular[4] = {spec, spec, spec, 1};
-    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ambient);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
-    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
-}
-
 static void draw_scene(int w, int h)
 {
     glViewport(0, 0, w, h);
@@ -92,7 +45,7 @@ static void draw_scene(int w, int h)
     glShadeModel(GL_SMOOTH);
 
     /* The floor: a grid of quads so the positional light's falloff shows. */
-    material(0.55f, 0.55f, 0.5f, 0.1f, 10);
+    ex_material(0.55f, 0.55f, 0.5f, 0.1f, 10);
     glNormal3f(0, 1, 0);
     for (int i = -6; i < 6; i++) {
         glBegin(GL_QUAD_STRIP);
@@ -105,15 +58,15 @@ static void draw_scene(int w, int h)
 
     glPushMatrix();
     glTranslatef(-1.2f, 0, 0);
-    material(0.8f, 0.15f, 0.1f, 0.9f, 60);
-    sphere(1.0f, 48, 32);
+    ex_material(0.8f, 0.15f, 0.1f, 0.9f, 60);
+    ex_sphere(1.0f, 48, 32);
     glPopMatrix();
 
     glPushMatrix();
     glTranslatef(1.4f, -0.25f, 0.3f);
     glRotatef(70, 1, 0, 0);
-    material(0.15f, 0.45f, 0.85f, 0.7f, 25);
-    torus(0.28f, 0.7f, 32, 64);
+    ex_material(0.15f, 0.45f, 0.85f, 0.7f, 25);
+    ex_torus(0.28f, 0.7f, 32, 64);
     glPopMatrix();
     glFinish();
 }

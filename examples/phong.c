@@ -58,15 +58,6 @@ static void torus(float r, float R, int sides, int rings)
     }
 }
 
-static void material(float r, float g, float b, float spec, float shininess)
-{
-    GLfloat diffuse[4] = {r, g, b, 1}, ambient[4] = {r * 0.3f, g * 0.3f, b * 0.3f, 1};
-    GLfloat specular[4] = {spec, spec, spec, 1};
-    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ambient);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
-    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
-}
 
 /* One half of the picture: viewport x0..x0+w, the scene shaded with model. */
 static void draw_half(int x0, int w, int h, GLenum model)
@@ -105,7 +96,7 @@ static void draw_half(int x0, int w, int h, GLenum model)
     glShadeModel(model);
 
     /* The floor: two triangles only. Per vertex, the light's pool on it cannot show. */
-    material(0.55f, 0.55f, 0.5f, 0.6f, 30);
+    ex_material(0.55f, 0.55f, 0.5f, 0.6f, 30);
     glNormal3f(0, 1, 0);
     glBegin(GL_TRIANGLES);
     glVertex3f(-3, -1, 2);
@@ -118,14 +109,14 @@ static void draw_half(int x0, int w, int h, GLenum model)
 
     glPushMatrix();
     glTranslatef(-1.0f, 0, 0);
-    material(0.8f, 0.15f, 0.1f, 0.9f, 60);
+    ex_material(0.8f, 0.15f, 0.1f, 0.9f, 60);
     sphere(0.9f, 12, 8);
     glPopMatrix();
 
     glPushMatrix();
     glTranslatef(1.2f, -0.25f, 0.3f);
     glRotatef(70, 1, 0, 0);
-    material(0.15f, 0.45f, 0.85f, 0.7f, 25);
+    ex_material(0.15f, 0.45f, 0.85f, 0.7f, 25);
     torus(0.28f, 0.65f, 10, 16);
     glPopMatrix();
     glDisable(GL_SCISSOR_TEST);
