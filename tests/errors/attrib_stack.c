@@ -249,17 +249,17 @@ static void color_buffer_bit(void)
     glClearColor(0.5f, 0.25f, 0.125f, 1);
     glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
     glEnable(GL_ALPHA_TEST);
-    LATER(glAlphaFunc(GL_GREATER, 0.5f));
+    glAlphaFunc(GL_GREATER, 0.5f);
     glEnable(GL_COLOR_LOGIC_OP);
-    LATER(glLogicOp(GL_XOR));
+    glLogicOp(GL_XOR);
     glDisable(GL_DITHER);
     CHECK_ERR(GL_NO_ERROR, glPushAttrib(GL_COLOR_BUFFER_BIT));
     glClearColor(0, 0, 0, 0);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_ALPHA_TEST);
-    LATER(glAlphaFunc(GL_ALWAYS, 0));
+    glAlphaFunc(GL_ALWAYS, 0);
     glDisable(GL_COLOR_LOGIC_OP);
-    LATER(glLogicOp(GL_COPY));
+    glLogicOp(GL_COPY);
     glEnable(GL_DITHER);
     glEnable(GL_BLEND);
     glDepthMask(GL_FALSE); /* not in GL_COLOR_BUFFER_BIT */
@@ -267,10 +267,10 @@ static void color_buffer_bit(void)
     CHECK_GETF(GL_COLOR_CLEAR_VALUE, 0.5f, 0.25f, 0.125f, 1);
     CHECK_GETI(GL_COLOR_WRITEMASK, GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
     CHECK_ENABLED(GL_ALPHA_TEST, GL_TRUE);
-    LATER(CHECK_GETI(GL_ALPHA_TEST_FUNC, GL_GREATER));
-    LATER(CHECK_GETF(GL_ALPHA_TEST_REF, 0.5f));
+    CHECK_GETI(GL_ALPHA_TEST_FUNC, GL_GREATER);
+    CHECK_GETF(GL_ALPHA_TEST_REF, 0.5f);
     CHECK_ENABLED(GL_COLOR_LOGIC_OP, GL_TRUE);
-    LATER(CHECK_GETI(GL_LOGIC_OP_MODE, GL_XOR));
+    CHECK_GETI(GL_LOGIC_OP_MODE, GL_XOR);
     CHECK_ENABLED(GL_DITHER, GL_FALSE);
     CHECK_ENABLED(GL_BLEND, GL_FALSE);
     CHECK_GETI(GL_DRAW_BUFFER, GL_FRONT);
@@ -278,9 +278,9 @@ static void color_buffer_bit(void)
     glClearColor(0, 0, 0, 0);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_ALPHA_TEST);
-    LATER(glAlphaFunc(GL_ALWAYS, 0));
+    glAlphaFunc(GL_ALWAYS, 0);
     glDisable(GL_COLOR_LOGIC_OP);
-    LATER(glLogicOp(GL_COPY));
+    glLogicOp(GL_COPY);
     glEnable(GL_DITHER);
     glDepthMask(GL_TRUE);
 }

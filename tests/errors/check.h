@@ -18,11 +18,10 @@
 
 #ifndef T_MESA
 #define T_MESA 0
-/* Calls and checks of entry points softgl gains with the texture and per-fragment issue
- * (glRasterPos, glAlphaFunc, glLogicOp, glDrawPixels) or does not have (evaluators): compiled
- * and run in the Mesa build, and in the softgl build once T_HAVE_FRAGMENT_OPS is defined, so the
- * expectations are already proven against Mesa. Counted as skipped otherwise. */
-#if T_MESA || defined(T_HAVE_FRAGMENT_OPS)
+/* Calls and checks of entry points softgl does not have (evaluators): compiled and run in the
+ * Mesa build, so the expectations are already proven against Mesa, and in the softgl build once
+ * T_HAVE_EVALUATORS is defined. Counted as skipped otherwise. */
+#if T_MESA || defined(T_HAVE_EVALUATORS)
 #define LATER(...)                                                             \
     do {                                                                       \
         __VA_ARGS__;                                                           \
@@ -112,11 +111,10 @@ int t_close(float got, float want);
         }                                                                      \
     } while (0)
 
-/* Calls and checks of entry points softgl gains with the texture and per-fragment issue
- * (glRasterPos, glAlphaFunc, glLogicOp, glDrawPixels) or does not have (evaluators): compiled
- * and run in the Mesa build, and in the softgl build once T_HAVE_FRAGMENT_OPS is defined, so the
- * expectations are already proven against Mesa. Counted as skipped otherwise. */
-#if T_MESA || defined(T_HAVE_FRAGMENT_OPS)
+/* Calls and checks of entry points softgl does not have (evaluators): compiled and run in the
+ * Mesa build, so the expectations are already proven against Mesa, and in the softgl build once
+ * T_HAVE_EVALUATORS is defined. Counted as skipped otherwise. */
+#if T_MESA || defined(T_HAVE_EVALUATORS)
 #define LATER(...)                                                             \
     do {                                                                       \
         __VA_ARGS__;                                                           \
