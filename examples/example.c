@@ -11,11 +11,11 @@
 #define PI 3.14159265358979323846
 
 /* A sphere of radius r as latitude quad strips with per-vertex normals. */
-void ex_sphere(float r, int slices, int stacks)
+void ex_sphere(float r, int slices, int stacks, GLenum strip)
 {
     for (int i = 0; i < stacks; i++) {
         double t0 = PI * i / stacks - PI / 2, t1 = PI * (i + 1) / stacks - PI / 2;
-        glBegin(GL_QUAD_STRIP);
+        glBegin(strip);
         for (int j = 0; j <= slices; j++) {
             double p = 2 * PI * j / slices;
             for (int k = 1; k >= 0; k--) {
@@ -30,10 +30,10 @@ void ex_sphere(float r, int slices, int stacks)
 }
 
 /* A torus around the z axis: tube radius r, ring radius R. */
-void ex_torus(float r, float R, int sides, int rings)
+void ex_torus(float r, float R, int sides, int rings, GLenum strip)
 {
     for (int i = 0; i < rings; i++) {
-        glBegin(GL_QUAD_STRIP);
+        glBegin(strip);
         for (int j = 0; j <= sides; j++) {
             for (int k = 0; k <= 1; k++) {
                 double u = 2 * PI * (i + k) / rings, v = 2 * PI * j / sides;
@@ -55,6 +55,12 @@ void ex_material(float r, float g, float b, float spec, float shininess)
     glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
+}
+
+void ex_perspective(double fovy, double aspect, double znear, double zfar)
+{
+    double t = znear * tan(fovy * PI / 360.0), r = t * aspect;
+    glFrustum(-r, r, -t, t, znear, zfar);
 }
 
 static int write_png(const char *path, const unsigned char *rgba, int w, int h)

@@ -11,8 +11,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#define PI 3.14159265358979323846
-
 static void draw_scene(int w, int h)
 {
     glViewport(0, 0, w, h);
@@ -22,8 +20,7 @@ static void draw_scene(int w, int h)
 
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    double aspect = (double)w / h, n = 1.0, top = n * tan(30.0 * PI / 180.0);
-    glFrustum(-top * aspect, top * aspect, -top, top, n, 50.0);
+    ex_perspective(60, (double)w / h, 1, 50);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glTranslatef(0, -0.6f, -7);
@@ -59,14 +56,14 @@ static void draw_scene(int w, int h)
     glPushMatrix();
     glTranslatef(-1.2f, 0, 0);
     ex_material(0.8f, 0.15f, 0.1f, 0.9f, 60);
-    ex_sphere(1.0f, 48, 32);
+    ex_sphere(1.0f, 48, 32, GL_QUAD_STRIP);
     glPopMatrix();
 
     glPushMatrix();
     glTranslatef(1.4f, -0.25f, 0.3f);
     glRotatef(70, 1, 0, 0);
     ex_material(0.15f, 0.45f, 0.85f, 0.7f, 25);
-    ex_torus(0.28f, 0.7f, 32, 64);
+    ex_torus(0.28f, 0.7f, 32, 64, GL_QUAD_STRIP);
     glPopMatrix();
     glFinish();
 }

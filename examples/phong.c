@@ -18,47 +18,6 @@
 #define GL_PHONG_WIN 0x80EA /* GL_WIN_phong_shading */
 #endif
 
-#define PI 3.14159265358979323846
-
-/* A sphere of radius r as latitude triangle strips with per-vertex normals. */
-static void sphere(float r, int slices, int stacks)
-{
-    for (int i = 0; i < stacks; i++) {
-        double t0 = PI * i / stacks - PI / 2, t1 = PI * (i + 1) / stacks - PI / 2;
-        glBegin(GL_TRIANGLE_STRIP);
-        for (int j = 0; j <= slices; j++) {
-            double p = 2 * PI * j / slices;
-            for (int k = 1; k >= 0; k--) {
-                double t = k ? t1 : t0;
-                float x = (float)(cos(t) * sin(p)), y = (float)sin(t), z = (float)(cos(t) * cos(p));
-                glNormal3f(x, y, z);
-                glVertex3f(r * x, r * y, r * z);
-            }
-        }
-        glEnd();
-    }
-}
-
-/* A torus around the z axis: tube radius r, ring radius R. */
-static void torus(float r, float R, int sides, int rings)
-{
-    for (int i = 0; i < rings; i++) {
-        glBegin(GL_TRIANGLE_STRIP);
-        for (int j = 0; j <= sides; j++) {
-            for (int k = 0; k <= 1; k++) {
-                double u = 2 * PI * (i + k) / rings, v = 2 * PI * j / sides;
-                float nx = (float)(cos(v) * cos(u)), ny = (float)(cos(v) * sin(u));
-                float nz = (float)sin(v);
-                glNormal3f(nx, ny, nz);
-                glVertex3f((float)((R + r * cos(v)) * cos(u)), (float)((R + r * cos(v)) * sin(u)),
-                           r * nz);
-            }
-        }
-        glEnd();
-    }
-}
-
-
 /* One half of the picture: viewport x0..x0+w, the scene shaded with model. */
 static void draw_half(int x0, int w, int h, GLenum model)
 {
@@ -71,8 +30,7 @@ static void draw_half(int x0, int w, int h, GLenum model)
 
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    double aspect = (double)w / h, n = 1.0, top = n * tan(25.0 * PI / 180.0);
-    glFrustum(-top * aspect, top * aspect, -top, top, n, 50.0);
+    ex_perspective(50, (double)w / h, 1, 50);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glTranslatef(0, -0.4f, -6);
@@ -110,14 +68,14 @@ static void draw_half(int x0, int w, int h, GLenum model)
     glPushMatrix();
     glTranslatef(-1.0f, 0, 0);
     ex_material(0.8f, 0.15f, 0.1f, 0.9f, 60);
-    sphere(0.9f, 12, 8);
+    ex_sphere(0.9f, 12, 8, GL_TRIANGLE_STRIP);
     glPopMatrix();
 
     glPushMatrix();
     glTranslatef(1.2f, -0.25f, 0.3f);
     glRotatef(70, 1, 0, 0);
     ex_material(0.15f, 0.45f, 0.85f, 0.7f, 25);
-    torus(0.28f, 0.65f, 10, 16);
+    ex_torus(0.28f, 0.65f, 10, 16, GL_TRIANGLE_STRIP);
     glPopMatrix();
     glDisable(GL_SCISSOR_TEST);
 }

@@ -14,8 +14,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#define PI 3.14159265358979323846
-
 /* Projection from the point light l (w = 1) onto the plane p (p . x = 0), column-major:
  * M = (p . l) I - l p^T (every point goes to where the ray from the light through it meets the
  * plane). */
@@ -33,7 +31,7 @@ static void objects(int lit)
     glTranslatef(-0.9f, 1.0f, 0.2f);
     if (lit)
         ex_material(0.8f, 0.15f, 0.1f, 0.9f, 60);
-    ex_sphere(0.8f, 48, 32);
+    ex_sphere(0.8f, 48, 32, GL_QUAD_STRIP);
     glPopMatrix();
     glPushMatrix();
     glTranslatef(1.2f, 0.9f, -0.2f);
@@ -41,7 +39,7 @@ static void objects(int lit)
     glRotatef(20, 0, 1, 0);
     if (lit)
         ex_material(0.15f, 0.45f, 0.85f, 0.7f, 25);
-    ex_torus(0.22f, 0.6f, 32, 64);
+    ex_torus(0.22f, 0.6f, 32, 64, GL_QUAD_STRIP);
     glPopMatrix();
 }
 
@@ -56,8 +54,7 @@ static void draw_scene(int w, int h)
     glEnable(GL_DEPTH_TEST);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    double aspect = (double)w / h, n = 1.0, top = n * tan(25.0 * PI / 180.0);
-    glFrustum(-top * aspect, top * aspect, -top, top, n, 50.0);
+    ex_perspective(50, (double)w / h, 1, 50);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glTranslatef(0, -0.8f, -7);

@@ -21,16 +21,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#define PI 3.14159265358979323846
-
 static const GLfloat light_pos[4] = {3.0f, 6.0f, 2.5f, 1};
-
-/* Multiply the current matrix by a perspective projection (fovy degrees, like gluPerspective). */
-static void perspective(double fovy, double aspect, double znear, double zfar)
-{
-    double t = znear * tan(fovy * PI / 360.0), r = t * aspect;
-    glFrustum(-r, r, -t, t, znear, zfar);
-}
 
 /* Multiply the current matrix by a viewing transform (like gluLookAt). */
 static void look_at(double ex, double ey, double ez, double cx, double cy, double cz, double ux,
@@ -61,24 +52,6 @@ static void material(float r, float g, float b)
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, c);
     glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
     glMaterialf(GL_FRONT, GL_SHININESS, 30);
-}
-
-static void sphere(float r, int slices, int stacks)
-{
-    for (int i = 0; i < stacks; i++) {
-        double t0 = PI * i / stacks - PI / 2, t1 = PI * (i + 1) / stacks - PI / 2;
-        glBegin(GL_TRIANGLE_STRIP);
-        for (int j = 0; j <= slices; j++) {
-            double p = 2 * PI * j / slices;
-            for (int k = 1; k >= 0; k--) {
-                double t = k ? t1 : t0;
-                float x = (float)(cos(t) * cos(p)), y = (float)sin(t), z = (float)(cos(t) * sin(p));
-                glNormal3f(x, y, z);
-                glVertex3f(r * x, r * y, r * z);
-            }
-        }
-        glEnd();
-    }
 }
 
 /* An axis-aligned box of the given full extents, centred on the origin. */
@@ -128,18 +101,18 @@ static void objects(void)
     glPushMatrix();
     glTranslatef(1.3f, 0.9f, 0.6f);
     material(0.2f, 0.5f, 0.9f);
-    sphere(0.9f, 48, 32);
+    ex_sphere(0.9f, 48, 32, GL_TRIANGLE_STRIP);
     glPopMatrix();
     glPushMatrix();
     glTranslatef(0.2f, 2.4f, -0.8f);
     material(0.3f, 0.8f, 0.3f);
-    sphere(0.35f, 32, 20);
+    ex_sphere(0.35f, 32, 20, GL_TRIANGLE_STRIP);
     glPopMatrix();
 }
 
 static void light_projection(void)
 {
-    perspective(55, 1, 3, 15);
+    ex_perspective(55, 1, 3, 15);
 }
 
 static void light_view(void)
@@ -189,7 +162,7 @@ static void draw_scene(int w, int h)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    perspective(40, (double)w / h, 1, 40);
+    ex_perspective(40, (double)w / h, 1, 40);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     look_at(-2.0, 5.0, 9.0, 0, 0.6, 0, 0, 1, 0);

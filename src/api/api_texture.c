@@ -733,6 +733,36 @@ static double norm_int(GLint i)
     return (2.0 * i + 1.0) / 4294967295.0;
 }
 
+/* The n values of a vector parameter (glTexParameter*v, glTexEnv*v, glTexGen*v) as doubles,
+ * the rest of v zero; integer colours (color) map to [-1, 1] by norm_int. False when the values
+ * are needed but params is NULL (the call then does nothing). */
+static bool vec_f(const GLfloat *params, int n, double v[4])
+{
+    if (!params && n)
+        return false;
+    for (int k = 0; k < 4; k++)
+        v[k] = k < n ? params[k] : 0.0;
+    return true;
+}
+
+static bool vec_d(const GLdouble *params, int n, double v[4])
+{
+    if (!params && n)
+        return false;
+    for (int k = 0; k < 4; k++)
+        v[k] = k < n ? params[k] : 0.0;
+    return true;
+}
+
+static bool vec_i(const GLint *params, int n, bool color, double v[4])
+{
+    if (!params && n)
+        return false;
+    for (int k = 0; k < 4; k++)
+        v[k] = k < n ? (color ? norm_int(params[k]) : params[k]) : 0.0;
+    return true;
+}
+
 void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param)
 {
     PRELUDE(ctx);
@@ -753,12 +783,9 @@ void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat *par
 {
     PRELUDE(ctx);
     SGL_SAVE(ctx, TexParameterfv, target, pname, params);
-    int n = sgl_tex_param_count(pname);
-    if (!params && n)
+    double v[4];
+    if (!vec_f(params, sgl_tex_param_count(pname), v))
         return; /* nothing to read */
-    double v[4] = { 0, 0, 0, 0 };
-    for (int k = 0; k < n; k++)
-        v[k] = params[k];
     tex_parameter(ctx, target, pname, v, false);
 }
 
@@ -766,12 +793,9 @@ void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint *param
 {
     PRELUDE(ctx);
     SGL_SAVE(ctx, TexParameteriv, target, pname, params);
-    int n = sgl_tex_param_count(pname);
-    if (!params && n)
-        return;
-    double v[4] = { 0, 0, 0, 0 };
-    for (int k = 0; k < n; k++)
-        v[k] = pname == GL_TEXTURE_BORDER_COLOR ? norm_int(params[k]) : params[k];
+    double v[4];
+    if (!vec_i(params, sgl_tex_param_count(pname), pname == GL_TEXTURE_BORDER_COLOR, v))
+        return; /* nothing to read */
     tex_parameter(ctx, target, pname, v, false);
 }
 
@@ -1025,12 +1049,9 @@ void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params)
 {
     PRELUDE(ctx);
     SGL_SAVE(ctx, TexEnvfv, target, pname, params);
-    int n = sgl_tex_env_count(pname);
-    if (!params && n)
-        return;
-    double v[4] = { 0, 0, 0, 0 };
-    for (int k = 0; k < n; k++)
-        v[k] = params[k];
+    double v[4];
+    if (!vec_f(params, sgl_tex_env_count(pname), v))
+        return; /* nothing to read */
     tex_env(ctx, target, pname, v, false);
 }
 
@@ -1038,12 +1059,9 @@ void GLAPIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint *params)
 {
     PRELUDE(ctx);
     SGL_SAVE(ctx, TexEnviv, target, pname, params);
-    int n = sgl_tex_env_count(pname);
-    if (!params && n)
-        return;
-    double v[4] = { 0, 0, 0, 0 };
-    for (int k = 0; k < n; k++)
-        v[k] = pname == GL_TEXTURE_ENV_COLOR ? norm_int(params[k]) : params[k];
+    double v[4];
+    if (!vec_i(params, sgl_tex_env_count(pname), pname == GL_TEXTURE_ENV_COLOR, v))
+        return; /* nothing to read */
     tex_env(ctx, target, pname, v, false);
 }
 
@@ -1174,12 +1192,9 @@ void GLAPIENTRY glTexGendv(GLenum coord, GLenum pname, const GLdouble *params)
 {
     PRELUDE(ctx);
     SGL_SAVE(ctx, TexGendv, coord, pname, params);
-    int n = sgl_tex_gen_count(pname);
-    if (!params && n)
-        return;
-    double v[4] = { 0, 0, 0, 0 };
-    for (int k = 0; k < n; k++)
-        v[k] = params[k];
+    double v[4];
+    if (!vec_d(params, sgl_tex_gen_count(pname), v))
+        return; /* nothing to read */
     tex_gen(ctx, coord, pname, v, false);
 }
 
@@ -1187,12 +1202,9 @@ void GLAPIENTRY glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params)
 {
     PRELUDE(ctx);
     SGL_SAVE(ctx, TexGenfv, coord, pname, params);
-    int n = sgl_tex_gen_count(pname);
-    if (!params && n)
-        return;
-    double v[4] = { 0, 0, 0, 0 };
-    for (int k = 0; k < n; k++)
-        v[k] = params[k];
+    double v[4];
+    if (!vec_f(params, sgl_tex_gen_count(pname), v))
+        return; /* nothing to read */
     tex_gen(ctx, coord, pname, v, false);
 }
 
@@ -1200,12 +1212,9 @@ void GLAPIENTRY glTexGeniv(GLenum coord, GLenum pname, const GLint *params)
 {
     PRELUDE(ctx);
     SGL_SAVE(ctx, TexGeniv, coord, pname, params);
-    int n = sgl_tex_gen_count(pname);
-    if (!params && n)
-        return;
-    double v[4] = { 0, 0, 0, 0 };
-    for (int k = 0; k < n; k++)
-        v[k] = params[k];
+    double v[4];
+    if (!vec_i(params, sgl_tex_gen_count(pname), false, v))
+        return; /* nothing to read */
     tex_gen(ctx, coord, pname, v, false);
 }
 
