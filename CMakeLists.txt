@@ -143,4 +143,10 @@ if(PNG_FOUND)
   # Shadows from a depth texture: glCopyTexImage2D, EYE_LINEAR texgen, depth compare
   add_executable(shadow_map examples/shadow_map.c)
   target_link_libraries(shadow_map PRIVATE softgl_example m)
+  # softgl-render: the lecture showcase and model files to images (tools/render)
+  add_subdirectory(tools/render)
+endif()
+# softgl-render MODEL on assimp-testmodels (after tools/render: needs the softgl-render target).
+if(SOFTGL_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/render/CMakeLists.txt)
+  add_subdirectory(tests/render)
 endif()

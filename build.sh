@@ -23,6 +23,10 @@ case "$job" in test | asan) pkgs="$pkgs xvfb xauth freeglut3-dev libglu1-mesa-de
 # Xvfb (xdotool, xwd from x11-apps) and checks the font tables against xfonts-base (python3).
 pkgs="$pkgs libx11-dev libxext-dev"
 case "$job" in test | asan) pkgs="$pkgs xdotool x11-apps xfonts-base python3" ;; esac
+# softgl-render MODEL imports through assimp and decodes JPEG textures with libjpeg (PNG: libpng);
+# tests/render renders Debian's assimp-testmodels.
+pkgs="$pkgs libassimp-dev libjpeg-dev"
+case "$job" in test | asan) pkgs="$pkgs assimp-testmodels" ;; esac
 
 missing=""
 for p in $pkgs; do

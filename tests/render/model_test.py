@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+"""model_test.py - one softgl-render MODEL case: a model that must render (exit 0, an image
+that is not just background; with --textured also different from its --no-texture render) or
+bad input that must fail (exit 1, one stderr line naming the file, no output file left).
+
+    model_test.py RENDER MODELS_DIR CASE
+CASE names an entry of CASES below. Exit 0 pass, 1 fail, 77 skip (Debian's assimp-testmodels
+not installed)."""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+# name: (file under MODELS_DIR, expectation). "ok" renders, "textured" renders and its texture
+# shows, "fail" is bad input. "@badjpeg" is the spider OBJ with its JPEG texture cut short.
+CASES = {
+    "spider_obj": ("OBJ/spider.obj", "textured"),
+    "wuson_ply": ("PLY/Wuson.ply", "ok"),
+    "box_gltf": ("glTF2/BoxTextured-glTF/BoxTextured.gltf", "textured"),
+    "box_glb_embedded": ("glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", "textured"),
+    "spider_stl": ("STL/Spider_binary.stl", "ok"),
+    "cameras_gltf": ("glTF2/cameras/Cameras.gltf", "ok"),
+    "missing_file": ("no/such/model.obj", "fail"),
+    "empty_obj": ("invalid/empty.obj", "fail"),
+    "malformed_obj": ("invalid/malformed.obj", "fail"),
+    "out_of_memory_off": ("invalid/OutOfMemory.off", "fail"),
+    "not_a_model": ("invalid/readme.txt", "fail"),
+    "bad_texture": ("@badjpeg", "fail"),
+}
+
+SIZE = "160x120"
+TIMEOUT = 120  # seconds; a hang is a failure, not a stuck test suite
+
+
+def read_ppm(path):
+    """(width, height, bytes) of a binary PPM as softgl-render writes it (maxval 255)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    fields, pos = [], 0
+    while len(fields) < 4:  # P6, width, height, maxval, separated by whitespace
+        while data[pos:pos + 1].isspace():
+            pos += 1
+        start = pos
+        while not data[pos:pos + 1].isspace():
+            pos += 1
+        fields.append(data[start:pos])
+    if fields[0] != b"P6" or fields[3] != b"255":
+        raise ValueError(f"{path}: not an 8-bit binary PPM")
+    w, h = int(fields[1]), int(fields[2])
+    pixels = data[pos + 1:pos + 1 + 3 * w * h]
+    if len(pixels) != 3 * w * h:
+        raise ValueError(f"{path}: short pixel data")
+    return w, h, pixels
+
+
+def run(render, model, out, extra=()):
+    cmd = [render, model, "-o", out, "--size", SIZE, *extra]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT)
+    return p.returncode, p.stderr
+
+
+def covered(pixels):
+    """Fraction of pixels that differ from the top-left (background) pixel."""
+    bg = pixels[0:3]
+    n = len(pixels) // 3
+    return sum(1 for i in range(n) if pixels[3 * i:3 * i + 3] != bg) / n
+
+
+def main():
+    if len(sys.argv) != 4 or sys.argv[3] not in CASES:
+        print(__doc__, file=sys.stderr)
+        return 2
+    render, models, case = sys.argv[1:]
+    rel, expect = CASES[case]
+    if not os.path.isdir(os.path.join(models, "OBJ")):
+        print(f"SKIP: {models}: assimp-testmodels not installed")
+        return 77
+    with tempfile.TemporaryDirectory() as tmp:
+        if rel == "@badjpeg":
+            for f in ("spider.obj", "spider.mtl", "wal67ar_small.jpg", "wal69ar_small.jpg",
+                      "drkwood2.jpg", "engineflare1.jpg"):
+                shutil.copy(os.path.join(models, "OBJ", f), tmp)
+            with open(os.path.join(models, "OBJ", "SpiderTex.jpg"), "rb") as f:
+                head = f.read(1000)
+            with open(os.path.join(tmp, "SpiderTex.jpg"), "wb") as f:
+                f.write(head)
+            model = os.path.join(tmp, "spider.obj")
+        else:
+            model = os.path.join(models, rel)
+        out = os.path.join(tmp, "out.ppm")
+        rc, err = run(render, model, out)
+        if expect == "fail":
+            lines = err.strip().splitlines()
+            problems = []
+            if rc != 1:
+                problems.append(f"exit code {rc}, expected 1")
+            if len(lines) != 1 or model not in lines[0]:
+                problems.append("expected one stderr line naming the model")
+            if os.path.exists(out):
+                problems.append("an output file was left behind")
+            leftovers = [f for f in os.listdir(tmp) if f.startswith("out")]
+            if leftovers:
+                problems.append(f"files left behind: {leftovers}")
+            print(f"{case}: {model}: stderr: {err.strip()}")
+            for p in problems:
+                print(f"FAIL: {case}: {p}")
+            return 1 if problems else 0
+        if rc != 0:
+            print(f"FAIL: {case}: exit code {rc}: {err.strip()}")
+            return 1
+        w, h, pixels = read_ppm(out)
+        cover = covered(pixels)
+        print(f"{case}: {w}x{h}, {100 * cover:.1f}% of the pixels are the model")
+        if (w, h) != tuple(int(v) for v in SIZE.split("x")):
+            print(f"FAIL: {case}: size {w}x{h}, asked for {SIZE}")
+            return 1
+        if cover < 0.005:
+            print(f"FAIL: {case}: the image is blank")
+            return 1
+        if expect == "textured":
+            plain = os.path.join(tmp, "plain.ppm")
+            rc, err = run(render, model, plain, ["--no-texture"])
+            if rc != 0:
+                print(f"FAIL: {case}: --no-texture: exit code {rc}: {err.strip()}")
+                return 1
+            if read_ppm(plain)[2] == pixels:
+                print(f"FAIL: {case}: the texture does not show (same image with --no-texture)")
+                return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,61 @@
+# tools/render - softgl-render: with no MODEL the shading lecture's figures rendered live to
+# showcase.png (showcase.c), else a model file to PNG/PPM (model*.c, through model.h). It uses
+# only the OSMesa and GL 1.x API, so the same source links to Mesa (softgl-render-mesa).
+# Added from the top level only when libpng is found.
+# The showcase's sources. softgl-glut's 8x13 glyph tables (generated from public-domain X11
+# fonts) and its shapes (the teapot: plain GL 1.x calls, no GLUT state) are compiled in, so the
+# program needs nothing but an OSMesa library and libpng: the same sources link to Mesa.
+set(RENDER_SHOWCASE_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/main.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/options.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/image.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/text.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/showcase.c
+  ${PROJECT_SOURCE_DIR}/src/glut/glut_font_data.c
+  ${PROJECT_SOURCE_DIR}/src/glut/glut_shapes.c)
+add_executable(softgl-render ${RENDER_SHOWCASE_SOURCES})
+target_include_directories(softgl-render BEFORE PRIVATE ${SOFTGL_INCLUDE_DIR}
+                           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/glut)
+target_link_libraries(softgl-render PRIVATE softgl PNG::PNG m)
+set_target_properties(softgl-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# The same showcase linked to Mesa's OSMesa (system headers, libOSMesa alone, never -lGL: glvnd's
+# libGL would take the gl* calls), the reference the tests compare softgl's sheet with. Mesa has
+# no GL_WIN_phong_shading, so RENDER_REFERENCE draws the Phong panel's Gouraud stand-in.
+find_library(RENDER_OSMESA_LIBRARY NAMES OSMesa)
+find_path(RENDER_FREEGLUT_INCLUDE GL/freeglut.h PATHS /usr/include NO_DEFAULT_PATH)
+if(RENDER_OSMESA_LIBRARY AND RENDER_FREEGLUT_INCLUDE)
+  add_executable(softgl-render-mesa ${RENDER_SHOWCASE_SOURCES})
+  set_target_properties(softgl-render-mesa PROPERTIES
+    INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR};${PROJECT_SOURCE_DIR}/src/glut"
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  target_compile_definitions(softgl-render-mesa PRIVATE RENDER_REFERENCE)
+  target_link_libraries(softgl-render-mesa PRIVATE "${RENDER_OSMESA_LIBRARY}" PNG::PNG m)
+endif()
+
+# Model loading (model*.c and image_load.c, through model.h). A model.cmake beside this file,
+# when present, takes over; otherwise they are built when model.c exists and assimp is found
+# (Debian libassimp-dev; libjpeg-dev for JPEG textures). Without them main() says that model
+# rendering is not built.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/model.cmake)
+elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model.h AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model.c)
+  find_package(assimp QUIET)
+  find_package(JPEG QUIET)
+  if(assimp_FOUND)
+    file(GLOB RENDER_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model*.c
+         ${CMAKE_CURRENT_SOURCE_DIR}/image_load.c)
+    target_sources(softgl-render PRIVATE ${RENDER_MODEL_SOURCES})
+    target_compile_definitions(softgl-render PRIVATE RENDER_HAVE_MODEL)
+    # model.c also calls GLU (camera, mipmaps): softgl's libsoftgl-glu
+    target_link_libraries(softgl-render PRIVATE assimp::assimp softgl_glu)
+    if(JPEG_FOUND)
+      target_compile_definitions(softgl-render PRIVATE RENDER_HAVE_JPEG)
+      target_link_libraries(softgl-render PRIVATE JPEG::JPEG)
+    endif()
+  else()
+    message(WARNING "assimp not found: softgl-render is built without model files (Debian: libassimp-dev)")
+  endif()
+endif()
+
+install(TARGETS softgl-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,257 @@
+/* options.c - softgl-render's argument parser: every option of the issue, checked as it is read. */
+#include "options.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void render_usage(FILE *f, const char *prog)
+{
+    fprintf(f,
+        "usage: %s [OPTIONS] [MODEL]\n"
+        "Without MODEL, renders the shading lecture's figures live with softgl to showcase.png.\n"
+        "With MODEL (any file assimp reads: OBJ+MTL, PLY, STL, glTF 2.0, 3DS, Collada, FBX, OFF...),\n"
+        "renders it to MODEL's base name with .png.\n"
+        "\n"
+        "  -o FILE               output image; .ppm writes binary PPM, anything else PNG\n"
+        "  --size WxH            image size in pixels, 1..%d per side (model default 800x600;\n"
+        "                        the showcase has a fixed layout of 200-pixel panels)\n"
+        "  --shading MODE        wire | hidden-line | flat | smooth | phong (default smooth;\n"
+        "                        phong is per-pixel, GL_WIN_phong_shading)\n"
+        "  --projection P        perspective | ortho (default perspective)\n"
+        "  --view AZ,EL          camera azimuth and elevation around the model, degrees\n"
+        "  --fov DEG             vertical field of view, 1..179 degrees (default 40)\n"
+        "  --light X,Y,Z[,W]     a light in eye space, W 0 directional, 1 positional (default);\n"
+        "                        repeat up to %d times; replaces the default three-point lights\n"
+        "  --background COLOR    clear colour: R,G,B[,A] in 0..1 or #RRGGBB\n"
+        "  --no-texture          ignore the model's textures\n"
+        "  --shadows             cast shadows\n"
+        "  --cull                cull back faces\n"
+        "  --frames N            a turntable of N frames written as FILE_%%03d.png\n"
+        "  --frame-range A:B     render only frames A..B (0-based, inclusive) of the turntable;\n"
+        "                        frames are bit-identical wherever they are rendered\n"
+        "  --passes              also write the ambient, diffuse, specular and shadow terms as\n"
+        "                        FILE_ambient.png, FILE_diffuse.png, FILE_specular.png, FILE_shadow.png\n"
+        "  --threads N           renderer threads (when the renderer has threads)\n"
+        "  -v                    print timing and triangle counts\n"
+        "  --showcase NAME       render one showcase sheet alone (see --list)\n"
+        "  --list                name the showcase sheets and exit\n"
+        "  -h, --help            this text\n"
+        "\n"
+        "Exit status: 0 on success, 1 on bad input (the message names the file and why),\n"
+        "2 on a usage error. No partial output file is left behind.\n",
+        prog, RENDER_MAX_SIZE, RENDER_MAX_LIGHTS);
+}
+
+/* Parses a list of n_min..n_max floats separated by commas; returns the count, or -1. */
+static int parse_floats(const char *s, float *v, int n_min, int n_max)
+{
+    int n = 0;
+    for (;;) {
+        char *end;
+        errno = 0;
+        double d = strtod(s, &end);
+        if (end == s || errno || !isfinite(d) || n == n_max)
+            return -1;
+        v[n++] = (float)d;
+        if (*end == '\0')
+            break;
+        if (*end != ',')
+            return -1;
+        s = end + 1;
+    }
+    return n >= n_min ? n : -1;
+}
+
+static int parse_int(const char *s, long lo, long hi, int *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end || errno || v < lo || v > hi)
+        return -1;
+    *out = (int)v;
+    return 0;
+}
+
+static int parse_color(const char *s, float c[4])
+{
+    c[3] = 1;
+    if (s[0] == '#') {
+        unsigned r, g, b;
+        int len = 0;
+        if (strlen(s) != 7 || sscanf(s + 1, "%2x%2x%2x%n", &r, &g, &b, &len) != 3 || len != 6)
+            return -1;
+        c[0] = r / 255.0f, c[1] = g / 255.0f, c[2] = b / 255.0f;
+        return 0;
+    }
+    int n = parse_floats(s, c, 3, 4);
+    if (n < 0)
+        return -1;
+    for (int i = 0; i < n; i++)
+        if (c[i] < 0 || c[i] > 1)
+            return -1;
+    return 0;
+}
+
+static int bad(const char *prog, const char *opt, const char *val, const char *why)
+{
+    fprintf(stderr, "%s: %s %s: %s\n", prog, opt, val, why);
+    fprintf(stderr, "try '%s --help'\n", prog);
+    return 2;
+}
+
+/* Option names that take a value; "--name=value" and "--name value" are both accepted. */
+static const char *const with_value[] = {"-o", "--size", "--shading", "--projection", "--view",
+    "--fov", "--light", "--background", "--frames", "--frame-range", "--threads", "--showcase"};
+
+int render_parse_options(struct render_opts *o, int argc, char **argv)
+{
+    const char *prog = argc > 0 ? argv[0] : "softgl-render";
+    memset(o, 0, sizeof *o);
+    o->shading = RENDER_SMOOTH;
+    o->projection = RENDER_PERSPECTIVE;
+    o->fov = 40;
+    o->frame_first = o->frame_last = -1;
+    int only_args = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (only_args || a[0] != '-' || a[1] == '\0') {
+            if (o->model) {
+                fprintf(stderr, "%s: more than one MODEL (%s, %s)\ntry '%s --help'\n", prog,
+                        o->model, a, prog);
+                return 2;
+            }
+            o->model = a;
+            continue;
+        }
+        if (!strcmp(a, "--")) {
+            only_args = 1;
+            continue;
+        }
+        /* Split "--name=value". */
+        char name[32];
+        const char *val = NULL;
+        const char *eq = strncmp(a, "--", 2) ? NULL : strchr(a, '=');
+        size_t nlen = eq ? (size_t)(eq - a) : strlen(a);
+        if (nlen >= sizeof name)
+            return bad(prog, "option", a, "unknown option");
+        memcpy(name, a, nlen);
+        name[nlen] = '\0';
+        int takes = 0;
+        for (size_t k = 0; k < sizeof with_value / sizeof *with_value; k++)
+            takes |= !strcmp(name, with_value[k]);
+        if (takes) {
+            if (eq)
+                val = eq + 1;
+            else if (i + 1 < argc)
+                val = argv[++i];
+            else
+                return bad(prog, name, "", "needs a value");
+        } else if (eq) {
+            return bad(prog, name, eq + 1, "takes no value");
+        }
+
+        if (!strcmp(name, "-h") || !strcmp(name, "--help")) {
+            render_usage(stdout, prog);
+            return 1;
+        } else if (!strcmp(name, "-o")) {
+            if (!*val)
+                return bad(prog, name, "''", "empty file name");
+            o->output = val;
+        } else if (!strcmp(name, "--size")) {
+            char x;
+            int w, h, len = 0;
+            if (sscanf(val, "%d%c%d%n", &w, &x, &h, &len) != 3 || (x != 'x' && x != 'X') ||
+                val[len] != '\0')
+                return bad(prog, name, val, "expected WIDTHxHEIGHT, e.g. 800x600");
+            if (w < 1 || h < 1 || w > RENDER_MAX_SIZE || h > RENDER_MAX_SIZE)
+                return bad(prog, name, val, "each side must be 1..16384 pixels");
+            o->width = w, o->height = h;
+        } else if (!strcmp(name, "--shading")) {
+            static const char *const modes[] = {"wire", "hidden-line", "flat", "smooth", "phong"};
+            int found = -1;
+            for (int k = 0; k < 5; k++)
+                if (!strcmp(val, modes[k]))
+                    found = k;
+            if (found < 0)
+                return bad(prog, name, val, "expected wire, hidden-line, flat, smooth or phong");
+            o->shading = (enum render_shading)found;
+        } else if (!strcmp(name, "--projection")) {
+            if (!strcmp(val, "perspective"))
+                o->projection = RENDER_PERSPECTIVE;
+            else if (!strcmp(val, "ortho"))
+                o->projection = RENDER_ORTHO;
+            else
+                return bad(prog, name, val, "expected perspective or ortho");
+        } else if (!strcmp(name, "--view")) {
+            float v[2];
+            if (parse_floats(val, v, 2, 2) < 0 || v[1] < -90 || v[1] > 90)
+                return bad(prog, name, val, "expected AZ,EL in degrees, EL in -90..90");
+            o->azimuth = v[0], o->elevation = v[1], o->view_set = 1;
+        } else if (!strcmp(name, "--fov")) {
+            float v;
+            if (parse_floats(val, &v, 1, 1) < 0 || !(v >= 1 && v <= 179))
+                return bad(prog, name, val, "expected degrees in 1..179");
+            o->fov = v;
+        } else if (!strcmp(name, "--light")) {
+            float v[4] = {0, 0, 0, 1};
+            if (o->nlights == RENDER_MAX_LIGHTS)
+                return bad(prog, name, val, "at most 8 lights");
+            int n = parse_floats(val, v, 3, 4);
+            if (n < 0 || (n == 4 && v[3] != 0 && v[3] != 1))
+                return bad(prog, name, val, "expected X,Y,Z or X,Y,Z,W with W 0 or 1");
+            if (v[3] == 0 && v[0] == 0 && v[1] == 0 && v[2] == 0)
+                return bad(prog, name, val, "a directional light needs a non-zero direction");
+            memcpy(o->lights[o->nlights++], v, sizeof v);
+        } else if (!strcmp(name, "--background")) {
+            if (parse_color(val, o->background) < 0)
+                return bad(prog, name, val, "expected R,G,B[,A] in 0..1 or #RRGGBB");
+            o->background_set = 1;
+        } else if (!strcmp(name, "--no-texture")) {
+            o->no_texture = 1;
+        } else if (!strcmp(name, "--shadows")) {
+            o->shadows = 1;
+        } else if (!strcmp(name, "--cull")) {
+            o->cull = 1;
+        } else if (!strcmp(name, "--passes")) {
+            o->passes = 1;
+        } else if (!strcmp(name, "-v")) {
+            o->verbose = 1;
+        } else if (!strcmp(name, "--frames")) {
+            if (parse_int(val, 1, 100000, &o->frames) < 0)
+                return bad(prog, name, val, "expected a frame count in 1..100000");
+        } else if (!strcmp(name, "--frame-range")) {
+            int a0, b0, len = 0;
+            if (sscanf(val, "%d:%d%n", &a0, &b0, &len) != 2 || val[len] != '\0' || a0 < 0 ||
+                b0 < a0)
+                return bad(prog, name, val, "expected A:B with 0 <= A <= B");
+            o->frame_first = a0, o->frame_last = b0;
+        } else if (!strcmp(name, "--threads")) {
+            if (parse_int(val, 1, 1024, &o->threads) < 0)
+                return bad(prog, name, val, "expected a thread count in 1..1024");
+        } else if (!strcmp(name, "--showcase")) {
+            o->showcase = val;
+        } else if (!strcmp(name, "--list")) {
+            o->list = 1;
+        } else {
+            return bad(prog, "option", a, "unknown option");
+        }
+    }
+    if (o->frame_first >= 0 && !o->frames) {
+        fprintf(stderr, "%s: --frame-range needs --frames N\ntry '%s --help'\n", prog, prog);
+        return 2;
+    }
+    if (o->frames && o->frame_last >= o->frames) {
+        fprintf(stderr, "%s: --frame-range %d:%d: the turntable has frames 0..%d\n", prog,
+                o->frame_first, o->frame_last, o->frames - 1);
+        return 2;
+    }
+    if (o->model && (o->showcase || o->list)) {
+        fprintf(stderr, "%s: --showcase and --list are for the showcase, not with MODEL %s\n",
+                prog, o->model);
+        return 2;
+    }
+    return 0;
+}
