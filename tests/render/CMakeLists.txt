@@ -8,17 +8,37 @@ if(NOT Python3_Interpreter_FOUND OR NOT TARGET softgl-render)
   return()
 endif()
 set(ASSIMP_MODELS_DIR /usr/share/assimp/models CACHE PATH "assimp-testmodels' model directory")
-foreach(case spider_obj wuson_ply box_gltf box_glb_embedded spider_stl cameras_gltf
-        missing_file empty_obj malformed_obj out_of_memory_off not_a_model bad_texture)
+set(cases spider_obj wuson_ply box_gltf box_glb_embedded spider_stl cameras_gltf missing_file
+    empty_obj malformed_obj not_a_model bad_texture missing_texture)
+# assimp's OutOfMemory.off makes it reserve ~16 GB, which softgl-render turns into bad_alloc with
+# an address-space limit. Under AddressSanitizer there is no such limit (the shadow memory needs
+# terabytes) and ASan aborts on a failed operator new even with allocator_may_return_null, so
+# the case only runs in plain builds.
+if(NOT SOFTGL_SANITIZE)
+  list(APPEND cases out_of_memory_off)
+endif()
+foreach(case ${cases})
   add_test(NAME render_model_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/model_test.py
                    $<TARGET_FILE:softgl-render> ${ASSIMP_MODELS_DIR} ${case})
   set_tests_properties(render_model_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
                        LABELS render)
+  if(SOFTGL_SANITIZE)
+    set_tests_properties(render_model_${case} PROPERTIES
+                         ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  endif()
 endforeach()
-# Under AddressSanitizer softgl-render sets no address-space limit (the shadow memory needs
-# terabytes), so assimp's OutOfMemory.off would fill memory; ASan's allocator refuses instead.
+
+# Every file of assimp-testmodels renders or is refused with a message, none crashes or hangs;
+# the refused ones are listed, with reasons, in expected_failures.txt.
+add_test(NAME render_model_every_testmodel
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.py
+                 $<TARGET_FILE:softgl-render> ${ASSIMP_MODELS_DIR} 2)
+set_tests_properties(render_model_every_testmodel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200
+                     LABELS render)
 if(SOFTGL_SANITIZE)
-  set_tests_properties(render_model_out_of_memory_off PROPERTIES
-                       ENVIRONMENT "ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=4096")
+  # assimp's OutOfMemory.off cannot fail cleanly under ASan (see above), and assimp leaks in
+  # some importers (lsan.supp).
+  set_tests_properties(render_model_every_testmodel PROPERTIES ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;SGL_SWEEP_SKIP=invalid/OutOfMemory.off")
 endif()

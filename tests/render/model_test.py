@@ -13,7 +13,8 @@ import sys
 import tempfile
 
 # name: (file under MODELS_DIR, expectation). "ok" renders, "textured" renders and its texture
-# shows, "fail" is bad input. "@badjpeg" is the spider OBJ with its JPEG texture cut short.
+# shows, "fail" is bad input. "@badjpeg" is the spider OBJ with its JPEG texture cut short
+# (bad input), "@nojpeg" the same without that file (a warning, drawn untextured).
 CASES = {
     "spider_obj": ("OBJ/spider.obj", "textured"),
     "wuson_ply": ("PLY/Wuson.ply", "ok"),
@@ -27,6 +28,7 @@ CASES = {
     "out_of_memory_off": ("invalid/OutOfMemory.off", "fail"),
     "not_a_model": ("invalid/readme.txt", "fail"),
     "bad_texture": ("@badjpeg", "fail"),
+    "missing_texture": ("@nojpeg", "ok"),
 }
 
 SIZE = "160x120"
@@ -77,14 +79,15 @@ def main():
         print(f"SKIP: {models}: assimp-testmodels not installed")
         return 77
     with tempfile.TemporaryDirectory() as tmp:
-        if rel == "@badjpeg":
+        if rel in ("@badjpeg", "@nojpeg"):
             for f in ("spider.obj", "spider.mtl", "wal67ar_small.jpg", "wal69ar_small.jpg",
                       "drkwood2.jpg", "engineflare1.jpg"):
                 shutil.copy(os.path.join(models, "OBJ", f), tmp)
-            with open(os.path.join(models, "OBJ", "SpiderTex.jpg"), "rb") as f:
-                head = f.read(1000)
-            with open(os.path.join(tmp, "SpiderTex.jpg"), "wb") as f:
-                f.write(head)
+            if rel == "@badjpeg":
+                with open(os.path.join(models, "OBJ", "SpiderTex.jpg"), "rb") as f:
+                    head = f.read(1000)
+                with open(os.path.join(tmp, "SpiderTex.jpg"), "wb") as f:
+                    f.write(head)
             model = os.path.join(tmp, "spider.obj")
         else:
             model = os.path.join(models, rel)
@@ -106,9 +109,11 @@ def main():
             for p in problems:
                 print(f"FAIL: {case}: {p}")
             return 1 if problems else 0
-        if rc != 0:
-            print(f"FAIL: {case}: exit code {rc}: {err.strip()}")
+        if rc != 0 or not os.path.exists(out):
+            print(f"FAIL: {case}: exit code {rc}, no image: {err.strip()}")
             return 1
+        if err.strip():
+            print(f"{case}: stderr: {err.strip()}")
         w, h, pixels = read_ppm(out)
         cover = covered(pixels)
         print(f"{case}: {w}x{h}, {100 * cover:.1f}% of the pixels are the model")

@@ -21,6 +21,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
@@ -121,10 +122,11 @@ static void mul(const GLfloat a[16], const GLfloat b[16], GLfloat out[16])
     memcpy(out, r, sizeof r);
 }
 
-/* The world-space box of every vertex reached through the hierarchy (a mesh instanced by two
- * nodes counts twice); non-finite coordinates (broken files) are left out. */
+/* Visits every vertex reached through the hierarchy in world space (a mesh instanced by two
+ * nodes counts twice), leaving out non-finite coordinates (broken files). With r2 NULL it grows
+ * the box lo..hi, else it raises *r2 to the largest squared distance from centre c. */
 static void bounds_node(const struct aiScene *s, const struct aiNode *node, const GLfloat parent[16],
-                        float lo[3], float hi[3])
+                        float lo[3], float hi[3], const float c[3], float *r2)
 {
     GLfloat local[16], world[16];
     to_gl(&node->mTransformation, local);
@@ -138,33 +140,38 @@ static void bounds_node(const struct aiScene *s, const struct aiNode *node, cons
             xform(world, p, 1, q);
             if (!isfinite(q[0]) || !isfinite(q[1]) || !isfinite(q[2]))
                 continue;
+            if (r2) {
+                float d[3] = {q[0] - c[0], q[1] - c[1], q[2] - c[2]};
+                *r2 = fmaxf(*r2, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                continue;
+            }
             for (int k = 0; k < 3; k++) {
                 lo[k] = fminf(lo[k], q[k]);
                 hi[k] = fmaxf(hi[k], q[k]);
             }
         }
     }
-    for (unsigned c = 0; c < node->mNumChildren; c++)
-        bounds_node(s, node->mChildren[c], world, lo, hi);
+    for (unsigned i = 0; i < node->mNumChildren; i++)
+        bounds_node(s, node->mChildren[i], world, lo, hi, c, r2);
 }
 
+/* The bounding sphere: centred on the box, through the farthest vertex. Not the smallest
+ * sphere, but at most sqrt(3) times it and usually close, which framing only shows as margin. */
 static void compute_bounds(struct model *m)
 {
     static const GLfloat identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    bounds_node(m->scene, m->scene->mRootNode, identity, lo, hi);
+    bounds_node(m->scene, m->scene->mRootNode, identity, lo, hi, NULL, NULL);
     if (!(lo[0] <= hi[0])) { /* no finite vertex: frame the unit sphere */
         m->center[0] = m->center[1] = m->center[2] = 0;
         m->radius = 1;
         return;
     }
-    float r2 = 0;
-    for (int k = 0; k < 3; k++) {
+    for (int k = 0; k < 3; k++)
         m->center[k] = 0.5f * (lo[k] + hi[k]);
-        r2 += 0.25f * (hi[k] - lo[k]) * (hi[k] - lo[k]);
-    }
-    /* The box's circumscribed sphere: at most sqrt(3) times the tightest one, which framing
-     * only shows as a margin. A single point gets a unit radius so the view is defined. */
+    float r2 = 0;
+    bounds_node(m->scene, m->scene->mRootNode, identity, lo, hi, m->center, &r2);
+    /* A single point gets a unit radius so the view is defined. */
     m->radius = r2 > 0 ? sqrtf(r2) : 1;
 }
 
@@ -408,7 +415,14 @@ static int file_camera(const struct model *m, const struct render_opts *o, int w
     const struct aiNode *n = find_node(s->mRootNode, &c->mName);
     GLfloat world[16];
     node_world(n, world);
+    /* assimp's glTF 2 importer (5.x, assimp issue #5054) copies the camera node's translation
+     * into mPosition, which is meant to be relative to the node, and stores glTF's vertical
+     * field of view times the aspect ratio as mHorizontalFOV, a full angle; undo both. */
+    const char *ext = strrchr(m->path, '.');
+    int gltf = ext && (strcasecmp(ext, ".gltf") == 0 || strcasecmp(ext, ".glb") == 0);
     float pos[3] = {c->mPosition.x, c->mPosition.y, c->mPosition.z};
+    if (gltf)
+        pos[0] = pos[1] = pos[2] = 0;
     float look[3] = {c->mLookAt.x, c->mLookAt.y, c->mLookAt.z};
     float up[3] = {c->mUp.x, c->mUp.y, c->mUp.z}, eye[3], dir[3], wup[3];
     xform(world, pos, 1, eye);
@@ -419,14 +433,24 @@ static int file_camera(const struct model *m, const struct render_opts *o, int w
     double hfov = c->mHorizontalFOV > 0 && c->mHorizontalFOV < PI / 2 ? c->mHorizontalFOV
                                                                         : 0.4;
     double fovy = 2 * atan(tan(hfov) / aspect) * 180 / PI;
+    if (gltf && c->mAspect > 0)
+        fovy = c->mHorizontalFOV / c->mAspect * 180 / PI;
+    if (!(fovy >= 1 && fovy <= 170)) /* a degenerate or absurd camera: a normal lens */
+        fovy = 40;
     double znear = c->mClipPlaneNear > 0 ? c->mClipPlaneNear : m->radius * 0.01;
     double zfar = c->mClipPlaneFar > znear ? c->mClipPlaneFar : znear + 100 * m->radius;
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    if (o->projection == RENDER_ORTHO)
+    /* An orthographic camera in the file (assimp: mOrthographicWidth, the half width) stays
+     * orthographic; --projection ortho on a perspective camera frames the bounding sphere. */
+    if (c->mOrthographicWidth > 0) {
+        double hw = c->mOrthographicWidth;
+        glOrtho(-hw, hw, -hw / aspect, hw / aspect, znear, zfar);
+    } else if (o->projection == RENDER_ORTHO) {
         glOrtho(-m->radius * aspect, m->radius * aspect, -m->radius, m->radius, znear, zfar);
-    else
+    } else {
         gluPerspective(fovy, aspect, znear, zfar);
+    }
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     gluLookAt(eye[0], eye[1], eye[2], eye[0] + dir[0], eye[1] + dir[1], eye[2] + dir[2], wup[0],
@@ -516,9 +540,20 @@ static void set_lights(const struct model *m, const struct render_opts *o)
         }
         glLightf(l, GL_SPOT_CUTOFF, cutoff);
         glPopMatrix();
-        GLfloat diffuse[4] = {li->mColorDiffuse.r, li->mColorDiffuse.g, li->mColorDiffuse.b, 1};
-        GLfloat specular[4] = {li->mColorSpecular.r, li->mColorSpecular.g, li->mColorSpecular.b, 1};
-        GLfloat amb[4] = {li->mColorAmbient.r, li->mColorAmbient.g, li->mColorAmbient.b, 1};
+        /* glTF and FBX lights carry their intensity in the colour (assimp multiplies it in),
+         * often far above 1; GL would clamp every lit pixel to white, so the brightest
+         * component is scaled down to 1, keeping the light's hue. */
+        const struct aiColor3D *cols[3] = {&li->mColorDiffuse, &li->mColorSpecular,
+                                           &li->mColorAmbient};
+        float peak = 1;
+        for (int k = 0; k < 3; k++)
+            peak = fmaxf(peak, fmaxf(cols[k]->r, fmaxf(cols[k]->g, cols[k]->b)));
+        GLfloat diffuse[4] = {li->mColorDiffuse.r / peak, li->mColorDiffuse.g / peak,
+                              li->mColorDiffuse.b / peak, 1};
+        GLfloat specular[4] = {li->mColorSpecular.r / peak, li->mColorSpecular.g / peak,
+                               li->mColorSpecular.b / peak, 1};
+        GLfloat amb[4] = {li->mColorAmbient.r / peak, li->mColorAmbient.g / peak,
+                          li->mColorAmbient.b / peak, 1};
         glLightfv(l, GL_DIFFUSE, diffuse);
         glLightfv(l, GL_SPECULAR, specular);
         glLightfv(l, GL_AMBIENT, amb);
@@ -608,7 +643,7 @@ static void draw_mesh(const struct model *m, unsigned index, const struct render
             set_material(m->scene->mMaterials[mesh->mMaterialIndex], diffuse);
         else
             get_colour(m->scene->mMaterials[mesh->mMaterialIndex], AI_MATKEY_COLOR_DIFFUSE,
-                       diffuse, diffuse);
+                       diffuse, (const GLfloat[4]){0.8f, 0.8f, 0.8f, 1});
         tex = m->textures[mesh->mMaterialIndex];
     }
     if (pass == PASS_LINES)
