@@ -1,5 +1,5 @@
 # tools/render - softgl-render: with no MODEL the shading lecture's figures rendered live to
-# showcase.png (showcase.c), else a model file to PNG/PPM (model*.c, through model.h). It uses
+# showcase.png (showcase.c), else a model file to PNG/PPM (model_render.c, model.c). It uses
 # only the OSMesa and GL 1.x API, so the same source links to Mesa (softgl-render-mesa).
 # Added from the top level only when libpng is found.
 # The showcase's sources. softgl-glut's 8x13 glyph tables (generated from public-domain X11
@@ -33,29 +33,29 @@ if(RENDER_OSMESA_LIBRARY AND RENDER_FREEGLUT_INCLUDE)
   target_link_libraries(softgl-render-mesa PRIVATE "${RENDER_OSMESA_LIBRARY}" PNG::PNG m)
 endif()
 
-# Model loading (model*.c and image_load.c, through model.h). A model.cmake beside this file,
-# when present, takes over; otherwise they are built when model.c exists and assimp is found
-# (Debian libassimp-dev; libjpeg-dev for JPEG textures). Without them main() says that model
-# rendering is not built.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/model.cmake)
-elseif(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model.h AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/model.c)
-  find_package(assimp QUIET)
-  find_package(JPEG QUIET)
-  if(assimp_FOUND)
-    file(GLOB RENDER_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model*.c
-         ${CMAKE_CURRENT_SOURCE_DIR}/image_load.c)
-    target_sources(softgl-render PRIVATE ${RENDER_MODEL_SOURCES})
-    target_compile_definitions(softgl-render PRIVATE RENDER_HAVE_MODEL)
-    # model.c also calls GLU (camera, mipmaps): softgl's libsoftgl-glu
-    target_link_libraries(softgl-render PRIVATE assimp::assimp softgl_glu)
-    if(JPEG_FOUND)
-      target_compile_definitions(softgl-render PRIVATE RENDER_HAVE_JPEG)
-      target_link_libraries(softgl-render PRIVATE JPEG::JPEG)
-    endif()
-  else()
-    message(WARNING "assimp not found: softgl-render is built without model files (Debian: libassimp-dev)")
+# Model loading (model.c, model_render.c and image_load.c): built when assimp is found (Debian
+# libassimp-dev; libjpeg-dev for JPEG textures), into both the softgl and the Mesa build.
+# Without assimp main() says that model rendering is not built.
+find_package(assimp QUIET)
+find_package(JPEG QUIET)
+if(assimp_FOUND)
+  set(RENDER_MODEL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/model.c
+      ${CMAKE_CURRENT_SOURCE_DIR}/model_render.c ${CMAKE_CURRENT_SOURCE_DIR}/image_load.c)
+  set(render_targets softgl-render)
+  if(TARGET softgl-render-mesa)
+    list(APPEND render_targets softgl-render-mesa)
   endif()
+  foreach(t ${render_targets})
+    target_sources(${t} PRIVATE ${RENDER_MODEL_SOURCES})
+    target_compile_definitions(${t} PRIVATE RENDER_HAVE_MODEL)
+    target_link_libraries(${t} PRIVATE assimp::assimp)
+    if(JPEG_FOUND)
+      target_compile_definitions(${t} PRIVATE RENDER_HAVE_JPEG)
+      target_link_libraries(${t} PRIVATE JPEG::JPEG)
+    endif()
+  endforeach()
+else()
+  message(WARNING "assimp not found: softgl-render is built without model files (Debian: libassimp-dev)")
 endif()
 
 install(TARGETS softgl-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,10 +1,11 @@
 /* main.c - softgl-render: the shading lecture's showcase with no MODEL, else MODEL to an image. */
 #include <stdio.h>
+#include <string.h>
 
 #include "options.h"
 #include "showcase.h"
 #ifdef RENDER_HAVE_MODEL
-#include "model.h"
+#include "model_render.h"
 #endif
 
 int main(int argc, char **argv)
@@ -22,7 +23,9 @@ int main(int argc, char **argv)
     if (!o.model)
         return showcase_run(&o);
 #ifdef RENDER_HAVE_MODEL
-    return sgl_render_model(&o);
+    /* messages name the program as the user typed it, without its directory */
+    const char *slash = strrchr(argv[0], '/');
+    return sgl_render_model(slash ? slash + 1 : argv[0], &o);
 #else
     fprintf(stderr, "%s: %s: model rendering not built (needs assimp, Debian libassimp-dev)\n",
             argv[0], o.model);

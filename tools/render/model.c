@@ -1,17 +1,13 @@
-/* model.c - softgl-render MODEL: imports any file assimp reads, walks its node hierarchy with
- * the GL matrix stack, draws its meshes as vertex arrays with GL materials and textures, and
- * frames it with the file's camera and lights or with a bounding sphere and three-point light. */
-/* clock_gettime and isatty (POSIX), hidden by -std=c11 otherwise */
-#define _POSIX_C_SOURCE 200809L
-
+/* model.c - a model file imported through assimp and drawn with GL 1.x: the node hierarchy on
+ * the matrix stack, meshes as vertex arrays with GL materials and textures, the file's camera
+ * and lights or a bounding-sphere orbit with three-point lights, and shadows from a depth
+ * texture. Used by softgl-render MODEL and softgl-view through model.h; plain GL 1.x only (no
+ * GLU, no OSMesa), so the same source links to softgl and to Mesa. */
 #include "model.h"
 
-#include "image.h"
 #include "image_load.h"
 
 #include <GL/gl.h>
-#include <GL/glu.h>
-#include <GL/osmesa.h>
 #include <assimp/cimport.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
@@ -22,17 +18,16 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <sys/resource.h>
-#include <time.h>
-#include <unistd.h>
 
 #ifndef GL_PHONG_WIN
 #define GL_PHONG_WIN 0x80EA /* GL_WIN_phong_shading: softgl's per-pixel lighting */
 #endif
 
 #define PI 3.14159265358979323846
-#define DEFAULT_WIDTH 800
-#define DEFAULT_HEIGHT 600
+#define SHADOW_MAP_MAX 2048  /* shadow map side, pixels; also limited by the framebuffer */
+#define SHADOW_UNIT GL_TEXTURE1 /* unit 0 holds the model's textures */
+#define FLOOR_HALF 2.5f      /* the shadow-receiving floor: +-2.5 bounding radii */
+#define FLOOR_STEPS 16       /* its quads per side, so per-vertex lighting follows the lights */
 
 /* Vertex arrays point straight into assimp's arrays, which holds only for a float build. */
 _Static_assert(sizeof(struct aiVector3D) == 3 * sizeof(float), "assimp built with double ai_real");
@@ -46,13 +41,33 @@ struct mesh_gl {
 };
 
 struct model {
-    const char *path;            /* the file, for messages */
+    const char *prog, *path;     /* for messages */
     const struct aiScene *scene; /* owned: aiReleaseImport */
     struct mesh_gl *meshes;      /* scene->mNumMeshes */
     GLuint *textures;            /* per material: its diffuse texture, 0 if none */
-    float center[3], radius;     /* bounding sphere in world (root node) coordinates */
-    unsigned long triangles;     /* drawn per frame, for -v */
+    GLuint shadow_tex;           /* the shadow map's depth texture, made on first use */
+    float lo[3], hi[3];          /* bounding box in world (root node) coordinates */
+    float center[3], radius;     /* bounding sphere around it */
+    unsigned long triangles;     /* drawn per frame */
 };
+
+/* A light as GL gets it: everything in eye space, colours before the term mask. */
+struct light {
+    GLfloat pos[4], spot_dir[3], spot_cutoff;
+    GLfloat ambient[4], diffuse[4], specular[4];
+    GLfloat attenuation[3]; /* constant, linear, quadratic */
+};
+
+/* What a frame's camera and lights came to, for the passes that follow. */
+struct frame {
+    GLfloat view[16];   /* world to eye */
+    int nlights;
+    struct light lights[RENDER_MAX_LIGHTS];
+    int key;            /* the shadow-casting light: the first one switched on; -1 none */
+    float floor_y;      /* the shadow floor's height in world coordinates */
+};
+
+static const GLfloat identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 
 /* ---- loading ---- */
 
@@ -159,14 +174,16 @@ static void bounds_node(const struct aiScene *s, const struct aiNode *node, cons
  * sphere, but at most sqrt(3) times it and usually close, which framing only shows as margin. */
 static void compute_bounds(struct model *m)
 {
-    static const GLfloat identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     bounds_node(m->scene, m->scene->mRootNode, identity, lo, hi, NULL, NULL);
     if (!(lo[0] <= hi[0])) { /* no finite vertex: frame the unit sphere */
-        m->center[0] = m->center[1] = m->center[2] = 0;
+        for (int k = 0; k < 3; k++)
+            m->lo[k] = -1, m->hi[k] = 1, m->center[k] = 0;
         m->radius = 1;
         return;
     }
+    memcpy(m->lo, lo, sizeof lo);
+    memcpy(m->hi, hi, sizeof hi);
     for (int k = 0; k < 3; k++)
         m->center[k] = 0.5f * (lo[k] + hi[k]);
     float r2 = 0;
@@ -235,8 +252,42 @@ static int decode_embedded(const struct aiTexture *t, struct sgl_image *img, cha
 /* Uploads an image as a mipmapped, repeating texture. Image rows are top-down while assimp's
  * texture coordinates put v = 0 at the bottom (it converts glTF's top-left origin), so rows
  * are flipped to GL's bottom-up order. gluBuild2DMipmaps rescales any size to a power of two. */
+/* Halves an image in both directions (odd sizes keep their last row or column out) with a 2x2
+ * box filter, for textures larger than GL_MAX_TEXTURE_SIZE. */
+static int halve(struct sgl_image *img)
+{
+    int w = img->width > 1 ? img->width / 2 : 1, h = img->height > 1 ? img->height / 2 : 1;
+    int sx = img->width > 1 ? 2 : 1, sy = img->height > 1 ? 2 : 1;
+    unsigned char *dst = malloc((size_t)w * h * 4);
+    if (!dst)
+        return 1;
+    for (int y = 0; y < h; y++)
+        for (int x = 0; x < w; x++)
+            for (int c = 0; c < 4; c++) {
+                unsigned sum = 0;
+                for (int j = 0; j < sy; j++)
+                    for (int i = 0; i < sx; i++)
+                        sum += img->rgba[(((size_t)(sy * y + j) * img->width) + sx * x + i) * 4 + c];
+                dst[((size_t)y * w + x) * 4 + c] = (unsigned char)((sum + sx * sy / 2) / (sx * sy));
+            }
+    free(img->rgba);
+    img->rgba = dst;
+    img->width = w;
+    img->height = h;
+    return 0;
+}
+
+/* Uploads an image as a mipmapped, repeating texture; GL_GENERATE_MIPMAP (GL 1.4) builds the
+ * levels. Image rows are top-down while assimp's texture coordinates put v = 0 at the bottom
+ * (it converts glTF's top-left origin), so rows are flipped to GL's bottom-up order. Sizes need
+ * not be powers of two (softgl and Mesa both take any size). Returns 0 when out of memory. */
 static GLuint upload(struct sgl_image *img)
 {
+    GLint max = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
+    while (max > 0 && (img->width > max || img->height > max))
+        if (halve(img))
+            return 0;
     size_t row = (size_t)img->width * 4;
     unsigned char tmp[4 * 1024];
     for (int y = 0; y < img->height / 2; y++) {
@@ -257,23 +308,23 @@ static GLuint upload(struct sgl_image *img)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    gluBuild2DMipmaps(GL_TEXTURE_2D, GL_RGBA, img->width, img->height, GL_RGBA, GL_UNSIGNED_BYTE,
-                      img->rgba);
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, img->width, img->height, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, img->rgba);
     glBindTexture(GL_TEXTURE_2D, 0);
+    if (glGetError() == GL_OUT_OF_MEMORY) {
+        glDeleteTextures(1, &tex);
+        return 0;
+    }
     return tex;
 }
 
-/* Every material's first diffuse texture, decoded and uploaded (needs the GL context). A
- * texture file that exists but does not decode is bad input and fails the render; one that is
- * missing (test models name a path on the exporter's disk) or in a format libpng and libjpeg
- * do not read is reported on one line and the material is drawn untextured. A name that does
- * not resolve next to the model is retried as its base name there. */
-static int load_textures(struct model *m)
+int model_load_textures(struct model *m)
 {
     const struct aiScene *s = m->scene;
     m->textures = calloc(s->mNumMaterials ? s->mNumMaterials : 1, sizeof *m->textures);
     if (!m->textures) {
-        fprintf(stderr, "softgl-render: %s: out of memory\n", m->path);
+        fprintf(stderr, "%s: %s: out of memory\n", m->prog, m->path);
         return 1;
     }
     for (unsigned i = 0; i < s->mNumMaterials; i++) {
@@ -306,17 +357,21 @@ static int load_textures(struct model *m)
             }
         }
         if (rc == SGL_IMAGE_MISSING || rc == SGL_IMAGE_UNSUPPORTED) {
-            fprintf(stderr, "softgl-render: %s: texture %s: %s; drawn without it\n", m->path,
+            fprintf(stderr, "%s: %s: texture %s: %s; drawn without it\n", m->prog, m->path,
                     file, err);
             continue;
         }
         if (rc) {
-            fprintf(stderr, "softgl-render: %s: texture %s: %s\n", m->path, file, err);
+            fprintf(stderr, "%s: %s: texture %s: %s\n", m->prog, m->path, file, err);
             sgl_image_free(&img);
             return 1;
         }
         m->textures[i] = upload(&img);
         sgl_image_free(&img);
+        if (!m->textures[i]) {
+            fprintf(stderr, "%s: %s: texture %s: out of memory\n", m->prog, m->path, file);
+            return 1;
+        }
     }
     return 0;
 }
@@ -325,11 +380,9 @@ static int load_textures(struct model *m)
  * assimp's own message (one line, stripped of its newline) says why it rejected a file. */
 static int load_model(struct model *m, const char *path)
 {
-    memset(m, 0, sizeof *m);
-    m->path = path;
     FILE *f = fopen(path, "rb");
     if (!f) {
-        fprintf(stderr, "softgl-render: %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "%s: %s: %s\n", m->prog, path, strerror(errno));
         return 1;
     }
     fclose(f);
@@ -346,26 +399,44 @@ static int load_model(struct model *m, const char *path)
         size_t n = strlen(msg);
         while (n && msg[n - 1] == ' ')
             msg[--n] = '\0';
-        fprintf(stderr, "softgl-render: %s: assimp cannot import it: %s%s\n", path,
+        fprintf(stderr, "%s: %s: assimp cannot import it: %s%s\n", m->prog, path,
                 strstr(msg, "bad_alloc") ? "it asks for more memory than there is, " : "",
                 n ? msg : "unknown error");
         return 1;
     }
     if ((m->scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !m->scene->mRootNode ||
         m->scene->mNumMeshes == 0) {
-        fprintf(stderr, "softgl-render: %s: the file holds no meshes to render\n", path);
+        fprintf(stderr, "%s: %s: the file holds no meshes to render\n", m->prog, path);
         return 1;
     }
     if (build_indices(m)) {
-        fprintf(stderr, "softgl-render: %s: out of memory\n", path);
+        fprintf(stderr, "%s: %s: out of memory\n", m->prog, path);
         return 1;
     }
     compute_bounds(m);
     return 0;
 }
 
-static void free_model(struct model *m)
+struct model *model_load(const char *prog, const char *path)
 {
+    struct model *m = calloc(1, sizeof *m);
+    if (!m) {
+        fprintf(stderr, "%s: %s: out of memory\n", prog, path);
+        return NULL;
+    }
+    m->prog = prog;
+    m->path = path;
+    if (load_model(m, path)) {
+        model_free(m);
+        return NULL;
+    }
+    return m;
+}
+
+void model_free(struct model *m)
+{
+    if (!m)
+        return;
     if (m->meshes)
         for (unsigned i = 0; i < m->scene->mNumMeshes; i++) {
             free(m->meshes[i].tri);
@@ -376,9 +447,10 @@ static void free_model(struct model *m)
     free(m->textures);
     if (m->scene)
         aiReleaseImport(m->scene);
+    free(m);
 }
 
-/* ---- camera and lights ---- */
+/* ---- scene graph ---- */
 
 static const struct aiNode *find_node(const struct aiNode *n, const struct aiString *name)
 {
@@ -395,7 +467,6 @@ static const struct aiNode *find_node(const struct aiNode *n, const struct aiStr
 /* A node's transform to world space: the product of its ancestors' transforms. */
 static void node_world(const struct aiNode *n, GLfloat out[16])
 {
-    static const GLfloat identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     memcpy(out, identity, sizeof identity);
     for (; n; n = n->mParent) {
         GLfloat local[16];
@@ -406,10 +477,57 @@ static void node_world(const struct aiNode *n, GLfloat out[16])
 
 /* The file's first camera, when there is one and the user did not ask for an orbit view or a
  * turntable. Sets both matrices; returns 0 if the file has no usable camera. */
-static int file_camera(const struct model *m, const struct render_opts *o, int w, int h)
+
+/* ---- camera ---- */
+
+static void normalize3(float v[3])
+{
+    float l = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (l > 0)
+        v[0] /= l, v[1] /= l, v[2] /= l;
+}
+
+static void cross3(const float a[3], const float b[3], float out[3])
+{
+    float r[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    memcpy(out, r, sizeof r);
+}
+
+/* The world-to-eye matrix of a camera at eye looking along dir with up roughly up (what
+ * gluLookAt builds; written out so the tool needs no GLU). An up parallel to dir is replaced. */
+static void look_along(const float eye[3], const float dir_in[3], const float up_in[3],
+                       GLfloat out[16])
+{
+    float f[3] = {dir_in[0], dir_in[1], dir_in[2]}, up[3] = {up_in[0], up_in[1], up_in[2]}, s[3],
+          u[3];
+    normalize3(f);
+    cross3(f, up, s);
+    if (s[0] * s[0] + s[1] * s[1] + s[2] * s[2] < 1e-12f) {
+        float alt[3] = {fabsf(f[1]) < 0.9f ? 0.0f : 1.0f, fabsf(f[1]) < 0.9f ? 1.0f : 0.0f, 0};
+        cross3(f, alt, s);
+    }
+    normalize3(s);
+    cross3(s, f, u);
+    GLfloat m[16] = {s[0], u[0], -f[0], 0, s[1], u[1], -f[1], 0, s[2], u[2], -f[2], 0, 0, 0, 0, 1};
+    for (int i = 0; i < 3; i++)
+        m[12 + i] = -(m[i] * eye[0] + m[4 + i] * eye[1] + m[8 + i] * eye[2]);
+    memcpy(out, m, sizeof m);
+}
+
+/* glFrustum for a vertical field of view in degrees (gluPerspective's arithmetic). */
+static void perspective(double fovy, double aspect, double znear, double zfar)
+{
+    double t = znear * tan(fovy * PI / 360);
+    glFrustum(-t * aspect, t * aspect, -t, t, znear, zfar);
+}
+
+/* The file's first camera, when there is one and the view asks for it. Loads the projection
+ * and returns the world-to-eye matrix in view; returns 0 if the file has no usable camera. */
+static int file_camera(const struct model *m, const struct model_view *v, int w, int h,
+                       GLfloat view[16])
 {
     const struct aiScene *s = m->scene;
-    if (s->mNumCameras == 0 || o->view_set || o->frames > 0)
+    if (s->mNumCameras == 0 || !v->file_camera)
         return 0;
     const struct aiCamera *c = s->mCameras[0];
     const struct aiNode *n = find_node(s->mRootNode, &c->mName);
@@ -442,148 +560,185 @@ static int file_camera(const struct model *m, const struct render_opts *o, int w
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     /* An orthographic camera in the file (assimp: mOrthographicWidth, the half width) stays
-     * orthographic; --projection ortho on a perspective camera frames the bounding sphere. */
+     * orthographic; an orthographic view of a perspective camera frames the bounding sphere. */
     if (c->mOrthographicWidth > 0) {
         double hw = c->mOrthographicWidth;
         glOrtho(-hw, hw, -hw / aspect, hw / aspect, znear, zfar);
-    } else if (o->projection == RENDER_ORTHO) {
+    } else if (v->projection == RENDER_ORTHO) {
         glOrtho(-m->radius * aspect, m->radius * aspect, -m->radius, m->radius, znear, zfar);
     } else {
-        gluPerspective(fovy, aspect, znear, zfar);
+        perspective(fovy, aspect, znear, zfar);
     }
     glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    gluLookAt(eye[0], eye[1], eye[2], eye[0] + dir[0], eye[1] + dir[1], eye[2] + dir[2], wup[0],
-              wup[1], wup[2]);
+    look_along(eye, dir, wup, view);
     return 1;
 }
 
-/* Frames the bounding sphere: the camera orbits the centre at azimuth az (about +y, 0 looking
- * down -z) and elevation el, far enough that the sphere fits the narrower field of view. */
-static void orbit_camera(const struct model *m, const struct render_opts *o, float az, float el,
-                         int w, int h)
+/* Frames the bounding sphere: the camera orbits the centre at the view's azimuth (about +y, 0
+ * looking down -z) and elevation, far enough (times zoom) that the sphere fits the narrower
+ * field of view. The depth range takes in the shadow floor when there is one. */
+static void orbit_camera(const struct model *m, const struct model_view *v, int w, int h,
+                         GLfloat view[16])
 {
     double aspect = (double)w / h, r = m->radius;
-    double fovy = (o->fov > 0 && o->fov < 180 ? o->fov : 40) * PI / 180;
+    double fovy = (v->fov > 0 && v->fov < 180 ? v->fov : 40) * PI / 180;
     double half = atan(tan(fovy / 2) * (aspect < 1 ? aspect : 1));
-    double d = 1.05 * r / sin(half); /* 5% margin */
-    double znear = d - 1.5 * r > 0.01 * d ? d - 1.5 * r : 0.01 * d, zfar = d + 1.5 * r;
+    double zoom = v->zoom > 0 ? v->zoom : 1;
+    double d = 1.05 * r / sin(half) * zoom; /* 5% margin */
+    double reach = v->shadows ? 1.5 * FLOOR_HALF * r : 1.5 * r;
+    double znear = d - reach > 0.01 * d ? d - reach : 0.01 * d, zfar = d + reach;
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
-    if (o->projection == RENDER_ORTHO) {
-        double hh = 1.05 * r / (aspect < 1 ? aspect : 1);
+    if (v->projection == RENDER_ORTHO) {
+        double hh = 1.05 * r / (aspect < 1 ? aspect : 1) * zoom;
         glOrtho(-hh * aspect, hh * aspect, -hh, hh, znear, zfar);
     } else {
-        gluPerspective(fovy * 180 / PI, aspect, znear, zfar);
+        perspective(fovy * 180 / PI, aspect, znear, zfar);
     }
     glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    double a = az * PI / 180, e = el * PI / 180;
-    double ex = m->center[0] + d * cos(e) * sin(a), ey = m->center[1] + d * sin(e),
-           ez = m->center[2] + d * cos(e) * cos(a);
-    gluLookAt(ex, ey, ez, m->center[0], m->center[1], m->center[2], 0, 1, 0);
+    double a = v->azimuth * PI / 180, e = v->elevation * PI / 180;
+    float eye[3] = {(float)(m->center[0] + d * cos(e) * sin(a)),
+                    (float)(m->center[1] + d * sin(e)), (float)(m->center[2] + d * cos(e) * cos(a))};
+    float dir[3] = {m->center[0] - eye[0], m->center[1] - eye[1], m->center[2] - eye[2]};
+    look_along(eye, dir, (const float[3]){0, 1, 0}, view);
 }
 
-static void light_colour(GLenum l, float r, float g, float b)
+/* ---- lights ---- */
+
+static void set_colour(GLfloat c[4], float r, float g, float b)
 {
-    GLfloat c[4] = {r, g, b, 1};
-    glLightfv(l, GL_DIFFUSE, c);
-    glLightfv(l, GL_SPECULAR, c);
+    c[0] = r, c[1] = g, c[2] = b, c[3] = 1;
 }
 
-/* Lights, with the camera already on the modelview stack. --light positions are in eye space;
- * file lights sit on their nodes in world space; otherwise a three-point setup in eye space:
- * a warm key above left, a dim cool fill right, a rim light from behind. */
-static void set_lights(const struct model *m, const struct render_opts *o)
+/* A white (or coloured) light without ambient, pointing nowhere in particular. */
+static void plain_light(struct light *l, const float pos[4], float r, float g, float b)
 {
-    for (int i = 0; i < RENDER_MAX_LIGHTS; i++)
-        glDisable(GL_LIGHT0 + i);
-    GLfloat ambient[4] = {0.15f, 0.15f, 0.15f, 1};
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-    const struct aiScene *s = m->scene;
-    if (o->nlights > 0) {
-        glPushMatrix();
-        glLoadIdentity();
-        for (int i = 0; i < o->nlights && i < RENDER_MAX_LIGHTS; i++) {
-            glLightfv(GL_LIGHT0 + i, GL_POSITION, o->lights[i]);
-            light_colour(GL_LIGHT0 + i, 0.9f, 0.9f, 0.9f);
-            glEnable(GL_LIGHT0 + i);
-        }
-        glPopMatrix();
+    memset(l, 0, sizeof *l);
+    memcpy(l->pos, pos, 4 * sizeof(float));
+    l->spot_dir[2] = -1;
+    l->spot_cutoff = 180;
+    set_colour(l->ambient, 0, 0, 0);
+    set_colour(l->diffuse, r, g, b);
+    set_colour(l->specular, r, g, b);
+    l->attenuation[0] = 1;
+}
+
+/* The lights a frame uses, in eye space: --light positions (eye space already), else the file's
+ * lights on their nodes, else a three-point setup: a warm key above left, a dim cool fill right,
+ * a rim light from behind. */
+static void gather_lights(const struct model *m, const struct model_view *v, struct frame *fr)
+{
+    fr->nlights = 0;
+    if (v->nlights > 0) {
+        for (int i = 0; i < v->nlights && i < RENDER_MAX_LIGHTS; i++)
+            plain_light(&fr->lights[fr->nlights++], v->lights[i], 0.9f, 0.9f, 0.9f);
         return;
     }
-    int used = 0;
-    for (unsigned i = 0; i < s->mNumLights && used < RENDER_MAX_LIGHTS; i++) {
+    const struct aiScene *s = m->scene;
+    for (unsigned i = 0; i < s->mNumLights && fr->nlights < RENDER_MAX_LIGHTS; i++) {
         const struct aiLight *li = s->mLights[i];
         if (li->mType != aiLightSource_DIRECTIONAL && li->mType != aiLightSource_POINT &&
             li->mType != aiLightSource_SPOT)
             continue; /* ambient and area lights have no GL 1.x counterpart */
-        GLenum l = GL_LIGHT0 + used++;
-        GLfloat world[16];
+        struct light *l = &fr->lights[fr->nlights++];
+        GLfloat world[16], eye[16];
         node_world(find_node(s->mRootNode, &li->mName), world);
-        glPushMatrix();
-        glMultMatrixf(world);
-        GLfloat pos[4] = {li->mPosition.x, li->mPosition.y, li->mPosition.z, 1};
-        GLfloat dir[3] = {li->mDirection.x, li->mDirection.y, li->mDirection.z};
+        mul(fr->view, world, eye);
+        float pos[3] = {li->mPosition.x, li->mPosition.y, li->mPosition.z};
+        float dir[3] = {li->mDirection.x, li->mDirection.y, li->mDirection.z}, d[3];
+        xform(eye, dir, 0, d);
+        plain_light(l, (const float[4]){0, 0, 1, 0}, 1, 1, 1);
         if (li->mType == aiLightSource_DIRECTIONAL) { /* GL wants the direction to the light */
-            GLfloat to[4] = {-dir[0], -dir[1], -dir[2], 0};
-            glLightfv(l, GL_POSITION, to);
+            l->pos[0] = -d[0], l->pos[1] = -d[1], l->pos[2] = -d[2], l->pos[3] = 0;
         } else {
-            glLightfv(l, GL_POSITION, pos);
+            xform(eye, pos, 1, l->pos);
+            l->pos[3] = 1;
         }
-        float cutoff = 180;
         if (li->mType == aiLightSource_SPOT) {
-            glLightfv(l, GL_SPOT_DIRECTION, dir);
+            memcpy(l->spot_dir, d, sizeof d);
             /* assimp's cone angle is the full angle in radians, GL's cutoff the half in degrees */
-            cutoff = (float)(li->mAngleOuterCone * 0.5 * 180 / PI);
-            cutoff = cutoff > 0 && cutoff <= 90 ? cutoff : 90;
+            float cutoff = (float)(li->mAngleOuterCone * 0.5 * 180 / PI);
+            l->spot_cutoff = cutoff > 0 && cutoff <= 90 ? cutoff : 90;
         }
-        glLightf(l, GL_SPOT_CUTOFF, cutoff);
-        glPopMatrix();
         /* glTF and FBX lights carry their intensity in the colour (assimp multiplies it in),
          * often far above 1; GL would clamp every lit pixel to white, so the brightest
          * component is scaled down to 1, keeping the light's hue. */
-        const struct aiColor3D *cols[3] = {&li->mColorDiffuse, &li->mColorSpecular,
-                                           &li->mColorAmbient};
+        const struct aiColor3D *cols[3] = {&li->mColorAmbient, &li->mColorDiffuse,
+                                           &li->mColorSpecular};
+        GLfloat *dst[3] = {l->ambient, l->diffuse, l->specular};
         float peak = 1;
         for (int k = 0; k < 3; k++)
             peak = fmaxf(peak, fmaxf(cols[k]->r, fmaxf(cols[k]->g, cols[k]->b)));
-        GLfloat diffuse[4] = {li->mColorDiffuse.r / peak, li->mColorDiffuse.g / peak,
-                              li->mColorDiffuse.b / peak, 1};
-        GLfloat specular[4] = {li->mColorSpecular.r / peak, li->mColorSpecular.g / peak,
-                               li->mColorSpecular.b / peak, 1};
-        GLfloat amb[4] = {li->mColorAmbient.r / peak, li->mColorAmbient.g / peak,
-                          li->mColorAmbient.b / peak, 1};
-        glLightfv(l, GL_DIFFUSE, diffuse);
-        glLightfv(l, GL_SPECULAR, specular);
-        glLightfv(l, GL_AMBIENT, amb);
+        for (int k = 0; k < 3; k++)
+            set_colour(dst[k], cols[k]->r / peak, cols[k]->g / peak, cols[k]->b / peak);
         if (li->mType != aiLightSource_DIRECTIONAL) {
             /* GL rejects negative factors; all zero (some exporters) would divide by zero */
             float c = fmaxf(li->mAttenuationConstant, 0), lin = fmaxf(li->mAttenuationLinear, 0),
                   q = fmaxf(li->mAttenuationQuadratic, 0);
-            if (c + lin + q <= 0)
-                c = 1;
-            glLightf(l, GL_CONSTANT_ATTENUATION, c);
-            glLightf(l, GL_LINEAR_ATTENUATION, lin);
-            glLightf(l, GL_QUADRATIC_ATTENUATION, q);
+            l->attenuation[0] = c + lin + q > 0 ? c : 1;
+            l->attenuation[1] = lin;
+            l->attenuation[2] = q;
         }
-        glEnable(l);
     }
-    if (used > 0)
+    if (fr->nlights > 0)
         return;
-    static const GLfloat key[4] = {-0.6f, 0.7f, 0.8f, 0}, fill[4] = {0.8f, 0.1f, 0.6f, 0},
-                         rim[4] = {0.1f, 0.6f, -1.0f, 0};
+    plain_light(&fr->lights[0], (const float[4]){-0.6f, 0.7f, 0.8f, 0}, 0.9f, 0.85f, 0.78f);
+    plain_light(&fr->lights[1], (const float[4]){0.8f, 0.1f, 0.6f, 0}, 0.3f, 0.34f, 0.42f);
+    plain_light(&fr->lights[2], (const float[4]){0.1f, 0.6f, -1.0f, 0}, 0.45f, 0.45f, 0.5f);
+    fr->nlights = 3;
+}
+
+static void scaled(GLenum light, GLenum pname, const GLfloat c[4], int on)
+{
+    GLfloat s[4] = {on ? c[0] : 0, on ? c[1] : 0, on ? c[2] : 0, c[3]};
+    glLightfv(light, pname, s);
+}
+
+/* Loads the lights into GL (modelview identity: their positions are in eye space), the terms
+ * masked as the view asks. only >= 0 keeps that light alone (the shadowed pass, without any
+ * ambient); skip >= 0 leaves out that light's diffuse and specular (they come in the shadowed
+ * pass). */
+static void apply_lights(const struct frame *fr, const struct model_view *v, unsigned terms,
+                         int only, int skip)
+{
+    GLfloat ambient[4] = {0.15f, 0.15f, 0.15f, 1};
+    if (!(terms & MODEL_TERM_AMBIENT) || only >= 0)
+        ambient[0] = ambient[1] = ambient[2] = 0;
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
     glPushMatrix();
     glLoadIdentity();
-    glLightfv(GL_LIGHT0, GL_POSITION, key);
-    glLightfv(GL_LIGHT1, GL_POSITION, fill);
-    glLightfv(GL_LIGHT2, GL_POSITION, rim);
+    for (int i = 0; i < RENDER_MAX_LIGHTS; i++) {
+        GLenum l = GL_LIGHT0 + (GLenum)i;
+        int on = i < fr->nlights && !(v->lights_off >> i & 1) && (only < 0 || only == i);
+        if (!on) {
+            glDisable(l);
+            continue;
+        }
+        const struct light *li = &fr->lights[i];
+        glLightfv(l, GL_POSITION, li->pos);
+        glLightfv(l, GL_SPOT_DIRECTION, li->spot_dir);
+        glLightf(l, GL_SPOT_CUTOFF, li->spot_cutoff);
+        glLightf(l, GL_CONSTANT_ATTENUATION, li->attenuation[0]);
+        glLightf(l, GL_LINEAR_ATTENUATION, li->attenuation[1]);
+        glLightf(l, GL_QUADRATIC_ATTENUATION, li->attenuation[2]);
+        scaled(l, GL_AMBIENT, li->ambient, (terms & MODEL_TERM_AMBIENT) && only < 0);
+        scaled(l, GL_DIFFUSE, li->diffuse, (terms & MODEL_TERM_DIFFUSE) && skip != i);
+        scaled(l, GL_SPECULAR, li->specular, (terms & MODEL_TERM_SPECULAR) && skip != i);
+        glEnable(l);
+    }
     glPopMatrix();
-    light_colour(GL_LIGHT0, 0.9f, 0.85f, 0.78f);
-    light_colour(GL_LIGHT1, 0.3f, 0.34f, 0.42f);
-    light_colour(GL_LIGHT2, 0.45f, 0.45f, 0.5f);
-    for (int i = 0; i < 3; i++)
-        glEnable(GL_LIGHT0 + i);
+}
+
+int model_light_count(const struct model *m, const struct model_view *v)
+{
+    if (v->nlights > 0)
+        return v->nlights < RENDER_MAX_LIGHTS ? v->nlights : RENDER_MAX_LIGHTS;
+    int n = 0;
+    for (unsigned i = 0; i < m->scene->mNumLights && n < RENDER_MAX_LIGHTS; i++) {
+        int t = m->scene->mLights[i]->mType;
+        n += t == aiLightSource_DIRECTIONAL || t == aiLightSource_POINT || t == aiLightSource_SPOT;
+    }
+    return n > 0 ? n : 3;
 }
 
 /* ---- drawing ---- */
@@ -604,8 +759,9 @@ static void get_colour(const struct aiMaterial *mat, const char *key, unsigned t
 
 /* The material's colours as GL material parameters; returns the diffuse colour (for the
  * unlit wireframe). A material without an ambient colour reflects ambient as it does diffuse
- * light, GL's own assumption; shininess is clamped to GL's 0..128. */
-static void set_material(const struct aiMaterial *mat, GLfloat diffuse[4])
+ * light, GL's own assumption; shininess is clamped to GL's 0..128. Emission belongs to the
+ * ambient term. */
+static void set_material(const struct aiMaterial *mat, GLfloat diffuse[4], int emission_on)
 {
     static const GLfloat grey[4] = {0.8f, 0.8f, 0.8f, 1}, black[4] = {0, 0, 0, 1};
     GLfloat ambient[4], specular[4], emission[4];
@@ -624,33 +780,41 @@ static void set_material(const struct aiMaterial *mat, GLfloat diffuse[4])
     glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ambient);
     glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular);
-    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, emission);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, emission_on ? emission : black);
     glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, shininess);
 }
 
-/* What a pass draws: the lit surface, or flat unlit polygons/lines for the line modes. */
-enum pass { PASS_LIT, PASS_LINES, PASS_FILL_BACKGROUND };
+/* What a pass draws: the lit surface; flat unlit lines (wireframe) or polygons in the current
+ * colour (hidden-line fill, shadow mask); or depth alone (the shadow map). */
+enum pass { PASS_LIT, PASS_LINES, PASS_FLAT_FILL, PASS_DEPTH };
 
-static void draw_mesh(const struct model *m, unsigned index, const struct render_opts *o,
-                      enum pass pass)
+struct draw {
+    const struct model *m;
+    enum pass pass;
+    int texture;  /* the model's textures on unit 0 */
+    int emission; /* the materials' emission (the ambient term) */
+};
+
+static void draw_mesh(const struct draw *d, unsigned index)
 {
+    const struct model *m = d->m;
     const struct aiMesh *mesh = m->scene->mMeshes[index];
     const struct mesh_gl *g = &m->meshes[index];
     GLfloat diffuse[4] = {0.8f, 0.8f, 0.8f, 1};
     GLuint tex = 0;
     if (mesh->mMaterialIndex < m->scene->mNumMaterials) {
-        if (pass == PASS_LIT)
-            set_material(m->scene->mMaterials[mesh->mMaterialIndex], diffuse);
-        else
-            get_colour(m->scene->mMaterials[mesh->mMaterialIndex], AI_MATKEY_COLOR_DIFFUSE,
-                       diffuse, (const GLfloat[4]){0.8f, 0.8f, 0.8f, 1});
-        tex = m->textures[mesh->mMaterialIndex];
+        const struct aiMaterial *mat = m->scene->mMaterials[mesh->mMaterialIndex];
+        if (d->pass == PASS_LIT)
+            set_material(mat, diffuse, d->emission);
+        else if (d->pass == PASS_LINES)
+            get_colour(mat, AI_MATKEY_COLOR_DIFFUSE, diffuse, (const GLfloat[4]){0.8f, 0.8f, 0.8f, 1});
+        tex = m->textures ? m->textures[mesh->mMaterialIndex] : 0;
     }
-    if (pass == PASS_LINES)
+    if (d->pass == PASS_LINES)
         glColor4fv(diffuse);
     glVertexPointer(3, GL_FLOAT, sizeof(struct aiVector3D), mesh->mVertices);
     glEnableClientState(GL_VERTEX_ARRAY);
-    int lit = pass == PASS_LIT, normals = lit && mesh->mNormals;
+    int lit = d->pass == PASS_LIT, normals = lit && mesh->mNormals;
     if (normals) {
         glNormalPointer(GL_FLOAT, sizeof(struct aiVector3D), mesh->mNormals);
         glEnableClientState(GL_NORMAL_ARRAY);
@@ -662,17 +826,19 @@ static void draw_mesh(const struct model *m, unsigned index, const struct render
         glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
         glEnable(GL_COLOR_MATERIAL);
     }
-    int textured = lit && tex && !o->no_texture && mesh->mTextureCoords[0];
+    int textured = lit && tex && d->texture && mesh->mTextureCoords[0];
     if (textured) { /* GL_MODULATE: the texture scales the lit colour */
+        glClientActiveTexture(GL_TEXTURE0);
         glTexCoordPointer(2, GL_FLOAT, sizeof(struct aiVector3D), mesh->mTextureCoords[0]);
         glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, tex);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
         glEnable(GL_TEXTURE_2D);
     }
     if (g->ntri)
         glDrawElements(GL_TRIANGLES, (GLsizei)g->ntri, GL_UNSIGNED_INT, g->tri);
-    if (pass != PASS_FILL_BACKGROUND) {
+    if (d->pass == PASS_LIT || d->pass == PASS_LINES) { /* lines and points cast no shadow */
         if (g->nline)
             glDrawElements(GL_LINES, (GLsizei)g->nline, GL_UNSIGNED_INT, g->line);
         if (g->npoint)
@@ -694,8 +860,7 @@ static void draw_mesh(const struct model *m, unsigned index, const struct render
 
 /* Hierarchical modeling: each node's transform multiplies its parent's on the matrix stack.
  * The stack is only 32 deep in GL 1.x, so deeper hierarchies multiply into a saved matrix. */
-static void draw_node(const struct model *m, const struct aiNode *node, const struct render_opts *o,
-                      enum pass pass, int depth)
+static void draw_node(const struct draw *d, const struct aiNode *node, int depth)
 {
     GLfloat local[16];
     to_gl(&node->mTransformation, local);
@@ -707,191 +872,323 @@ static void draw_node(const struct model *m, const struct aiNode *node, const st
         glGetFloatv(GL_MODELVIEW_MATRIX, saved);
     glMultMatrixf(local);
     for (unsigned i = 0; i < node->mNumMeshes; i++)
-        if (node->mMeshes[i] < m->scene->mNumMeshes)
-            draw_mesh(m, node->mMeshes[i], o, pass);
+        if (node->mMeshes[i] < d->m->scene->mNumMeshes)
+            draw_mesh(d, node->mMeshes[i]);
     for (unsigned c = 0; c < node->mNumChildren; c++)
-        draw_node(m, node->mChildren[c], o, pass, depth + 1);
+        draw_node(d, node->mChildren[c], depth + 1);
     if (push)
         glPopMatrix();
     else
         glLoadMatrixf(saved);
 }
 
-static void draw_frame(const struct model *m, const struct render_opts *o, float az, int w, int h)
+/* The floor that receives shadows: a grey square under the model's bounding box, split into
+ * quads so that per-vertex lighting can follow positional and spot lights across it. */
+static void draw_floor(const struct model *m, const struct frame *fr, enum pass pass,
+                       int emission)
 {
-    GLfloat bg[4] = {0.12f, 0.14f, 0.2f, 1};
-    if (o->background_set)
-        memcpy(bg, o->background, sizeof bg);
-    glViewport(0, 0, w, h);
-    glClearColor(bg[0], bg[1], bg[2], bg[3]);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    (void)emission; /* the floor emits nothing */
+    if (pass == PASS_LIT) {
+        static const GLfloat grey[4] = {0.62f, 0.62f, 0.6f, 1}, black[4] = {0, 0, 0, 1},
+                             spec[4] = {0.15f, 0.15f, 0.15f, 1};
+        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, grey);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, black);
+        glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 16);
+    }
+    float r = FLOOR_HALF * m->radius, step = 2 * r / FLOOR_STEPS;
+    glNormal3f(0, 1, 0);
+    for (int j = 0; j < FLOOR_STEPS; j++) {
+        glBegin(GL_QUAD_STRIP);
+        for (int i = 0; i <= FLOOR_STEPS; i++) {
+            float x = m->center[0] - r + step * (float)i, z = m->center[2] - r + step * (float)j;
+            glVertex3f(x, fr->floor_y, z); /* counterclockwise seen from above */
+            glVertex3f(x, fr->floor_y, z + step);
+        }
+        glEnd();
+    }
+}
+
+/* ---- shadows ---- */
+
+/* inverse of a rigid transform (rotation and translation: the view matrix) */
+static void rigid_inverse(const GLfloat m[16], GLfloat out[16])
+{
+    GLfloat r[16];
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++)
+            r[4 * j + i] = m[4 * i + j];
+        r[3 + 4 * i] = 0;
+    }
+    for (int i = 0; i < 3; i++)
+        r[12 + i] = -(r[i] * m[12] + r[4 + i] * m[13] + r[8 + i] * m[14]);
+    r[15] = 1;
+    memcpy(out, r, sizeof r);
+}
+
+/* Renders the scene's depth from the key light into the framebuffer's lower-left square and
+ * copies it into the shadow texture; sets the texture matrix chain (bias x light projection x
+ * light view, world to shadow-map coordinates) into world_to_map. Returns 0 if no light casts. */
+static int shadow_pass(struct model *m, const struct frame *fr, int w, int h,
+                       GLfloat world_to_map[16])
+{
+    if (fr->key < 0)
+        return 0;
+    GLint max = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max);
+    int size = w < h ? w : h;
+    size = size < SHADOW_MAP_MAX ? size : SHADOW_MAP_MAX;
+    size = max > 0 && size > max ? max : size;
+    /* The light in world space: its eye-space position through the inverse view. */
+    GLfloat inv[16];
+    rigid_inverse(fr->view, inv);
+    const GLfloat *lp = fr->lights[fr->key].pos;
+    float l3[3] = {lp[0], lp[1], lp[2]}, lw[3];
+    xform(inv, l3, lp[3] != 0 ? 1.0f : 0.0f, lw);
+    float r = m->radius, reach = FLOOR_HALF * 1.5f * r; /* the floor's corners */
+    float eye[3], dir[3];
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glLoadIdentity();
+    if (lp[3] == 0) { /* directional: an orthographic box around the bounding sphere */
+        normalize3(lw);
+        for (int k = 0; k < 3; k++)
+            eye[k] = m->center[k] + lw[k] * reach, dir[k] = -lw[k];
+        glOrtho(-r, r, -r, r, 0, 2 * reach);
+    } else { /* positional: a frustum from the light through the bounding sphere */
+        if (lp[3] != 1)
+            for (int k = 0; k < 3; k++)
+                lw[k] /= lp[3];
+        float to[3] = {m->center[0] - lw[0], m->center[1] - lw[1], m->center[2] - lw[2]};
+        float dist = sqrtf(to[0] * to[0] + to[1] * to[1] + to[2] * to[2]);
+        memcpy(eye, lw, sizeof eye);
+        memcpy(dir, to, sizeof dir);
+        double fov = dist > 1.05f * r ? 2 * asin(1.05 * r / dist) * 180 / PI : 150;
+        double znear = dist > 1.05f * r ? dist - 1.05 * r : 0.01 * r;
+        perspective(fov < 150 ? fov : 150, 1, znear, dist + reach);
+    }
+    GLfloat light_proj[16], light_view[16];
+    glGetFloatv(GL_PROJECTION_MATRIX, light_proj);
+    look_along(eye, dir, (const float[3]){0, 1, 0}, light_view);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixf(light_view);
+
+    glViewport(0, 0, size, size);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDisable(GL_LIGHTING);
+    /* pushes stored depths back so lit surfaces do not shadow themselves */
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2, 4);
+    struct draw d = {m, PASS_DEPTH, 0, 0};
+    draw_node(&d, m->scene->mRootNode, 0);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glMatrixMode(GL_PROJECTION);
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
+
+    glActiveTexture(SHADOW_UNIT);
+    if (!m->shadow_tex)
+        glGenTextures(1, &m->shadow_tex);
+    glBindTexture(GL_TEXTURE_2D, m->shadow_tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 0, 0, size, size, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+
+    static const GLfloat bias[16] = {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 0.5f, 0,
+                                     0.5f, 0.5f, 0.5f, 1};
+    mul(bias, light_proj, world_to_map);
+    mul(world_to_map, light_view, world_to_map);
+    return 1;
+}
+
+/* Binds the shadow map on its unit with EYE_LINEAR texgen whose planes are the rows of
+ * world_to_map, specified under the camera's view matrix: GL multiplies eye planes by the
+ * inverse modelview, so eye coordinates map to the light's depth-map coordinates. */
+static void shadow_bind(const struct model *m, const struct frame *fr,
+                        const GLfloat world_to_map[16])
+{
+    glActiveTexture(SHADOW_UNIT);
+    glBindTexture(GL_TEXTURE_2D, m->shadow_tex);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_2D);
+    glPushMatrix();
+    glLoadMatrixf(fr->view);
+    static const GLenum coord[4] = {GL_S, GL_T, GL_R, GL_Q};
+    static const GLenum gen[4] = {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R,
+                                  GL_TEXTURE_GEN_Q};
+    for (int i = 0; i < 4; i++) {
+        GLfloat plane[4] = {world_to_map[i], world_to_map[4 + i], world_to_map[8 + i],
+                            world_to_map[12 + i]};
+        glTexGeni(coord[i], GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+        glTexGenfv(coord[i], GL_EYE_PLANE, plane);
+        glEnable(gen[i]);
+    }
+    glPopMatrix();
+    glActiveTexture(GL_TEXTURE0);
+}
+
+static void shadow_unbind(void)
+{
+    glActiveTexture(SHADOW_UNIT);
+    glDisable(GL_TEXTURE_GEN_S);
+    glDisable(GL_TEXTURE_GEN_T);
+    glDisable(GL_TEXTURE_GEN_R);
+    glDisable(GL_TEXTURE_GEN_Q);
+    glDisable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+}
+
+/* ---- frames ---- */
+
+static void draw_scene(const struct model *m, const struct frame *fr, const struct draw *d,
+                       int floor)
+{
+    glLoadMatrixf(fr->view);
+    draw_node(d, m->scene->mRootNode, 0);
+    if (floor)
+        draw_floor(m, fr, d->pass, d->emission);
+}
+
+void model_draw(struct model *m, const struct model_view *v, int w, int h)
+{
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS);
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+
+    struct frame fr;
+    if (!file_camera(m, v, w, h, fr.view))
+        orbit_camera(m, v, w, h, fr.view);
+    gather_lights(m, v, &fr);
+    fr.key = -1;
+    for (int i = 0; i < fr.nlights && fr.key < 0; i++)
+        if (!(v->lights_off >> i & 1))
+            fr.key = i;
+    fr.floor_y = m->lo[1] - 0.002f * m->radius;
+    int lit = v->shading != RENDER_WIRE && v->shading != RENDER_HIDDEN_LINE;
+    int shadow_only = v->terms == MODEL_TERM_SHADOW;
+    int shadows = (v->shadows && lit) || shadow_only;
+
     glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL); /* the shadowed pass redraws the same surfaces */
     glEnable(GL_NORMALIZE); /* node transforms may scale */
-    if (o->cull) {
+    if (v->cull) {
         glEnable(GL_CULL_FACE);
         glCullFace(GL_BACK);
     } else {
         glDisable(GL_CULL_FACE);
     }
+    GLfloat world_to_map[16];
+    if (shadows && !shadow_pass(m, &fr, w, h, world_to_map))
+        shadows = 0;
+
+    /* Term images have a black background, so that ambient, diffuse and specular add up. */
+    int terms_only = v->terms != MODEL_TERM_ALL && !shadow_only;
+    glViewport(0, 0, w, h);
+    if (terms_only)
+        glClearColor(0, 0, 0, 1);
+    else
+        glClearColor(v->background[0], v->background[1], v->background[2], v->background[3]);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     /* Without culling, back faces show through open meshes and inconsistent windings; light
      * them as their own side. */
-    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, o->cull ? GL_FALSE : GL_TRUE);
-    if (!file_camera(m, o, w, h))
-        orbit_camera(m, o, az, o->view_set ? o->elevation : 20, w, h);
-    set_lights(m, o);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, v->cull ? GL_FALSE : GL_TRUE);
+    int floor = v->shadows && (lit || shadow_only);
 
-    switch (o->shading) {
-    case RENDER_WIRE:
+    if (shadow_only) { /* white where the key light reaches, black in its shadow */
         glDisable(GL_LIGHTING);
-        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        draw_node(m, m->scene->mRootNode, o, PASS_LINES, 0);
-        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-        break;
-    case RENDER_HIDDEN_LINE:
-        /* Fill with the background colour, pushed back in depth, then the edges on top. */
+        glColor4f(1, 1, 1, 1);
+        if (shadows)
+            shadow_bind(m, &fr, world_to_map);
+        struct draw d = {m, PASS_FLAT_FILL, 0, 0};
+        draw_scene(m, &fr, &d, floor);
+        if (shadows)
+            shadow_unbind();
+    } else if (!lit) {
         glDisable(GL_LIGHTING);
-        glColor4fv(bg);
-        glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(1, 1);
-        draw_node(m, m->scene->mRootNode, o, PASS_FILL_BACKGROUND, 0);
-        glDisable(GL_POLYGON_OFFSET_FILL);
+        struct draw d = {m, PASS_LINES, 0, 0};
+        if (v->shading == RENDER_HIDDEN_LINE) {
+            /* Fill with the background colour, pushed back in depth, then the edges on top. */
+            glColor4fv(v->background);
+            glEnable(GL_POLYGON_OFFSET_FILL);
+            glPolygonOffset(1, 1);
+            struct draw fill = {m, PASS_FLAT_FILL, 0, 0};
+            draw_scene(m, &fr, &fill, 0);
+            glDisable(GL_POLYGON_OFFSET_FILL);
+        }
         glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-        draw_node(m, m->scene->mRootNode, o, PASS_LINES, 0);
+        draw_scene(m, &fr, &d, 0);
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-        break;
-    default:
+    } else {
         glEnable(GL_LIGHTING);
-        glShadeModel(o->shading == RENDER_FLAT    ? GL_FLAT
-                     : o->shading == RENDER_PHONG ? GL_PHONG_WIN
+        glShadeModel(v->shading == RENDER_FLAT    ? GL_FLAT
+                     : v->shading == RENDER_PHONG ? GL_PHONG_WIN
                                                   : GL_SMOOTH);
-        draw_node(m, m->scene->mRootNode, o, PASS_LIT, 0);
-        glShadeModel(GL_SMOOTH);
-        break;
-    }
-    glFinish();
-}
-
-/* ---- the command ---- */
-
-/* AddressSanitizer maps terabytes of shadow memory, so an address-space limit would break it. */
-#if defined(__SANITIZE_ADDRESS__)
-#define UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define UNDER_ASAN 1
-#endif
-#endif
-
-/* Some broken files make assimp reserve memory for the count their header claims (assimp's
- * invalid/OutOfMemory.off asks for ~10^12 vertices). With Linux overcommit that does not fail
- * but slowly fills memory; a cap on the address space (physical memory, at most 8 GiB, never
- * raising a lower limit) turns it into std::bad_alloc, which assimp reports as an error. */
-static void limit_memory(void)
-{
-#ifndef UNDER_ASAN
-    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-    rlim_t cap = (rlim_t)8 << 30;
-    if (pages > 0 && page > 0 && (rlim_t)pages * (rlim_t)page < cap)
-        cap = (rlim_t)pages * (rlim_t)page;
-    struct rlimit rl;
-    if (getrlimit(RLIMIT_AS, &rl) == 0 && (rl.rlim_cur == RLIM_INFINITY || rl.rlim_cur > cap)) {
-        rl.rlim_cur = cap;
-        setrlimit(RLIMIT_AS, &rl);
-    }
-#endif
-}
-
-/* FILE.png -> FILE_007.png: the frame number goes before the extension. */
-static void frame_name(const char *out, int frame, char *buf, size_t size)
-{
-    const char *dot = strrchr(out, '.'), *slash = strrchr(out, '/');
-    if (!dot || (slash && dot < slash))
-        snprintf(buf, size, "%s_%03d", out, frame);
-    else
-        snprintf(buf, size, "%.*s_%03d%s", (int)(dot - out), out, frame, dot);
-}
-
-/* MODEL's base name with .png, in the current directory. */
-static void default_output(const char *model, char *buf, size_t size)
-{
-    const char *base = strrchr(model, '/');
-    base = base ? base + 1 : model;
-    const char *dot = strrchr(base, '.');
-    int n = dot && dot != base ? (int)(dot - base) : (int)strlen(base);
-    snprintf(buf, size, "%.*s.png", n, base);
-}
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
-}
-
-int sgl_render_model(const struct render_opts *o)
-{
-    int w = o->width > 0 ? o->width : DEFAULT_WIDTH, h = o->height > 0 ? o->height : DEFAULT_HEIGHT;
-    char out[4096];
-    if (o->output)
-        snprintf(out, sizeof out, "%s", o->output);
-    else
-        default_output(o->model, out, sizeof out);
-    if (o->shadows || o->passes)
-        fprintf(stderr, "softgl-render: note: %s not implemented for models yet; ignored\n",
-                o->shadows ? "--shadows" : "--passes");
-
-    limit_memory();
-    double t0 = now();
-    struct model m;
-    if (load_model(&m, o->model)) {
-        free_model(&m);
-        return 1;
-    }
-    double t_load = now() - t0;
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
-    unsigned char *buf = malloc((size_t)w * (size_t)h * 4);
-    if (!ctx || !buf || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, w, h)) {
-        fprintf(stderr, "softgl-render: cannot create an OSMesa context of %dx%d\n", w, h);
-        if (ctx)
-            OSMesaDestroyContext(ctx);
-        free(buf);
-        free_model(&m);
-        return 1;
-    }
-    int rc = load_textures(&m);
-    int first = 0, last = 0;
-    if (o->frames > 0) {
-        first = o->frame_first >= 0 ? o->frame_first : 0;
-        last = o->frame_last >= 0 && o->frame_last < o->frames ? o->frame_last : o->frames - 1;
-    }
-    int progress = o->frames > 0 && isatty(2);
-    float az0 = o->view_set ? o->azimuth : 30;
-    for (int f = first; rc == 0 && f <= last; f++) {
-        /* The turntable's angle depends only on the frame number, so frames rendered on
-         * different machines (--frame-range) are the same images. */
-        float az = o->frames > 0 ? az0 + 360.0f * (float)f / (float)o->frames : az0;
-        char name[4200];
-        if (o->frames > 0)
-            frame_name(out, f, name, sizeof name);
-        else
-            snprintf(name, sizeof name, "%s", out);
-        double t = now();
-        draw_frame(&m, o, az, w, h);
-        double t_draw = now() - t;
-        rc = render_write_image(name, buf, w, h);
-        if (rc == 0 && o->verbose)
-            fprintf(stderr, "softgl-render: %s: %lu triangles, load %.3f s, render %.3f s\n", name,
-                    m.triangles, t_load, t_draw);
-        if (progress) {
-            int done = f - first + 1, total = last - first + 1, bar = 40 * done / total;
-            fprintf(stderr, "\r[%.*s%*s] %d/%d", bar, "========================================",
-                    40 - bar, "", done, total);
-            if (done == total)
-                fputc('\n', stderr);
+        /* Every light unshadowed, less the key light's diffuse and specular when it casts
+         * shadows; then the key light alone, added where its shadow map sees the surface. */
+        apply_lights(&fr, v, v->terms, -1, shadows ? fr.key : -1);
+        struct draw d = {m, PASS_LIT, v->texture, (v->terms & MODEL_TERM_AMBIENT) != 0};
+        draw_scene(m, &fr, &d, floor);
+        if (shadows) {
+            apply_lights(&fr, v, v->terms, fr.key, -1);
+            shadow_bind(m, &fr, world_to_map);
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_ONE, GL_ONE);
+            glDepthMask(GL_FALSE);
+            d.emission = 0;
+            draw_scene(m, &fr, &d, floor);
+            shadow_unbind();
         }
     }
-    OSMesaDestroyContext(ctx);
-    free(buf);
-    free_model(&m);
-    return rc;
+    glFinish();
+
+    glMatrixMode(GL_PROJECTION);
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
+    glPopMatrix();
+    glPopClientAttrib();
+    glPopAttrib();
+}
+
+void model_view_from_opts(struct model_view *v, const struct render_opts *o, float az)
+{
+    memset(v, 0, sizeof *v);
+    v->shading = o->shading;
+    v->projection = o->projection;
+    v->azimuth = az;
+    v->elevation = o->view_set ? o->elevation : 20;
+    v->zoom = 1;
+    v->fov = o->fov;
+    /* the file's camera unless the user asked for an orbit view or a turntable */
+    v->file_camera = !o->view_set && o->frames == 0;
+    v->nlights = o->nlights;
+    memcpy(v->lights, o->lights, sizeof v->lights);
+    static const GLfloat bg[4] = {0.12f, 0.14f, 0.2f, 1};
+    memcpy(v->background, o->background_set ? o->background : bg, sizeof v->background);
+    v->texture = !o->no_texture;
+    v->shadows = o->shadows;
+    v->cull = o->cull;
+    v->terms = MODEL_TERM_ALL;
+}
+
+unsigned long model_triangles(const struct model *m)
+{
+    return m->triangles;
+}
+
+int model_has_camera(const struct model *m)
+{
+    return m->scene->mNumCameras > 0;
 }
