@@ -42,3 +42,27 @@ if(SOFTGL_SANITIZE)
   set_tests_properties(render_model_every_testmodel PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;SGL_SWEEP_SKIP=invalid/OutOfMemory.off")
 endif()
+
+# softgl-render against Mesa: the same source linked to Mesa's OSMesa renders each showcase sheet
+# and a set of model renders (textured OBJ, PLY in several shadings, shadows and --passes, glTF 2.0
+# with file and embedded textures, STL, a turntable range); imgcmp holds them to the core's
+# thresholds.
+if(TARGET softgl-render-mesa AND TARGET imgcmp)
+  set(compare_cases showcase_steps showcase_diffuse showcase_specular showcase_ambient
+      showcase_lights showcase_phong spider_obj_textured spider_obj_wire spider_obj_hidden_line
+      wuson_ply_smooth wuson_ply_flat_ortho wuson_ply_shadows_passes wuson_ply_lights_cull
+      box_gltf_textured box_glb_embedded spider_stl spider_obj_turntable)
+  foreach(case ${compare_cases})
+    add_test(NAME render_mesa_${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_test.py
+                     $<TARGET_FILE:softgl-render> $<TARGET_FILE:softgl-render-mesa>
+                     $<TARGET_FILE:imgcmp> ${ASSIMP_MODELS_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/compare ${case})
+    set_tests_properties(render_mesa_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                         LABELS render)
+    if(SOFTGL_SANITIZE)
+      set_tests_properties(render_mesa_${case} PROPERTIES
+        ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+    endif()
+  endforeach()
+endif()

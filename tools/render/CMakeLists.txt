@@ -14,8 +14,11 @@ set(RENDER_SHOWCASE_SOURCES
   ${PROJECT_SOURCE_DIR}/src/glut/glut_font_data.c
   ${PROJECT_SOURCE_DIR}/src/glut/glut_shapes.c)
 add_executable(softgl-render ${RENDER_SHOWCASE_SOURCES})
+# tests/image holds phong_refine.h, the Phong sheet's refined-Gouraud reference (used by the
+# Mesa build; in the softgl build it draws plain triangles).
 target_include_directories(softgl-render BEFORE PRIVATE ${SOFTGL_INCLUDE_DIR}
-                           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/glut)
+                           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src/glut
+                           ${PROJECT_SOURCE_DIR}/tests/image)
 target_link_libraries(softgl-render PRIVATE softgl PNG::PNG m)
 set_target_properties(softgl-render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -27,7 +30,7 @@ find_path(RENDER_FREEGLUT_INCLUDE GL/freeglut.h PATHS /usr/include NO_DEFAULT_PA
 if(RENDER_OSMESA_LIBRARY AND RENDER_FREEGLUT_INCLUDE)
   add_executable(softgl-render-mesa ${RENDER_SHOWCASE_SOURCES})
   set_target_properties(softgl-render-mesa PROPERTIES
-    INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR};${PROJECT_SOURCE_DIR}/src/glut"
+    INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR};${PROJECT_SOURCE_DIR}/src/glut;${PROJECT_SOURCE_DIR}/tests/image"
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   target_compile_definitions(softgl-render-mesa PRIVATE RENDER_REFERENCE)
   target_link_libraries(softgl-render-mesa PRIVATE "${RENDER_OSMESA_LIBRARY}" PNG::PNG m)

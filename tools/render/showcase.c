@@ -14,6 +14,14 @@
 #include "image.h"
 #include "text.h"
 
+/* The Phong sheet's reference: the Mesa build (RENDER_REFERENCE) splits each triangle of the
+ * Phong panel into 16x16 Gouraud pieces carrying the interpolated positions and normals, as the
+ * image tests' Phong scenes do; the softgl build draws the triangles as they are. */
+#ifdef RENDER_REFERENCE
+#define IMAGE_MESA
+#endif
+#include "phong_refine.h"
+
 #ifndef GL_PHONG_WIN
 #define GL_PHONG_WIN 0x80EA /* GL_WIN_phong_shading */
 #endif
@@ -55,6 +63,33 @@ static void sphere(float r, int slices, int stacks)
         }
         glEnd();
     }
+}
+
+/* The same sphere as explicit triangles, each drawn through pr_triangle (phong_refine.h): two
+ * per latitude-longitude cell, one at the poles, counter-clockwise seen from outside. */
+static void sphere_triangles(float r, int slices, int stacks)
+{
+    for (int i = 0; i < stacks; i++)
+        for (int j = 0; j < slices; j++) {
+            double v[4][3]; /* the cell's corners (i, j), (i, j+1), (i+1, j+1), (i+1, j) */
+            for (int k = 0; k < 4; k++) {
+                int ii = i + (k >= 2), jj = j + (k == 1 || k == 2);
+                double t = PI * ii / stacks - PI / 2, p = 2 * PI * jj / slices;
+                v[k][0] = cos(t) * cos(p), v[k][1] = sin(t), v[k][2] = -cos(t) * sin(p);
+            }
+            static const int tri[2][3] = {{0, 1, 2}, {0, 2, 3}};
+            for (int t = 0; t < 2; t++) {
+                if ((i == 0 && t == 0) || (i == stacks - 1 && t == 1))
+                    continue; /* the cell's pole edge has collapsed to a point */
+                double pos[3][3], nrm[3][3], col[3][4] = {{1, 1, 1, 1}, {1, 1, 1, 1}, {1, 1, 1, 1}};
+                for (int k = 0; k < 3; k++)
+                    for (int c = 0; c < 3; c++) {
+                        nrm[k][c] = v[tri[t][k]][c];
+                        pos[k][c] = r * v[tri[t][k]][c];
+                    }
+                pr_triangle(pos, nrm, col);
+            }
+        }
 }
 
 /* The floor y = 0 over [-s, s]^2 as n x n quads (fine enough for per-vertex lighting to show a
@@ -421,20 +456,21 @@ static void phong_panel(int i, char *label, size_t n)
 {
     static const char *const names[3] = {"Gouraud 12x8", "Phong 12x8", "Gouraud 96x64 (ref.)"};
 #ifdef RENDER_REFERENCE
-    /* The reference build (Mesa) draws per-pixel Phong's stand-in, Gouraud on the fine mesh,
-     * under the same label, so the two sheets compare pixel for pixel. */
-    int stand_in = i == 1 && !have_phong;
+    /* The reference build (Mesa) draws per-pixel Phong's stand-in (the refined triangles) under
+     * the same label, so the two sheets compare pixel for pixel. */
     snprintf(label, n, "%s", names[i]);
 #else
-    int stand_in = 0;
     snprintf(label, n, "%s%s", names[i], i == 1 && !have_phong ? " (n/a)" : "");
 #endif
     one_sphere_scene();
     global_ambient(0.15f);
     material(sphere_col, 0.5f, 0.7f, 0.8f, 60);
+    glEnable(GL_NORMALIZE); /* the refined pieces' normals are interpolated, not unit */
     if (i == 1 && have_phong)
         glShadeModel(GL_PHONG_WIN);
-    if (i == 2 || stand_in)
+    if (i == 1) /* Phong, or in the Mesa build its refined Gouraud stand-in */
+        sphere_triangles(1, 12, 8);
+    else if (i == 2)
         sphere(1, 96, 64);
     else
         sphere(1, 12, 8);
