@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # build.sh - softgl's one-stop setup: installs missing Debian packages (as root, with apt-get; as
 # another user it names them and stops), configures and builds with CMake, then runs a job.
-#   ./build.sh run     build and render the example scenes to lit_scene.png, shadow_map.png,
-#                      planar_shadow.png and phong.png (the main job)
+#   ./build.sh run     build, then render the shading lecture's showcase with softgl-render to
+#                      showcase.png (the main job)
 #   ./build.sh test    build and run every test (ctest); needs Mesa's OSMesa as the reference
 #   ./build.sh asan    the same tests in a separate AddressSanitizer+UBSan build (build-asan/)
 # BUILD_DIR overrides the build directory (default: build), BUILD_TYPE the CMake build type
@@ -54,10 +54,7 @@ configure() { # dir, extra cmake args
 case "$job" in
 run)
     configure "$build" -DSOFTGL_TESTS=OFF -DSOFTGL_BENCH=OFF -DSOFTGL_SANITIZE=OFF
-    "$build/lit_scene" lit_scene.png
-    "$build/shadow_map" shadow_map.png
-    "$build/planar_shadow" planar_shadow.png
-    "$build/phong" phong.png
+    "$build/softgl-render" -o showcase.png
     ;;
 test)
     configure "$build" -DSOFTGL_TESTS=ON -DSOFTGL_BENCH=ON -DSOFTGL_SANITIZE=OFF

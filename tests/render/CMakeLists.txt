@@ -66,3 +66,29 @@ if(TARGET softgl-render-mesa AND TARGET imgcmp)
     endif()
   endforeach()
 endif()
+
+# The README shows docs/showcase.png: it must still be what softgl-render draws (same
+# thresholds), so a renderer change that alters the showcase also updates the picture.
+if(TARGET imgcmp)
+  add_test(NAME render_showcase_readme_image
+           COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:softgl-render>
+                   -DIMGCMP=$<TARGET_FILE:imgcmp> -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/showcase.png
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/readme_showcase.png
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_image.cmake)
+  set_tests_properties(render_showcase_readme_image PROPERTIES LABELS render TIMEOUT 300)
+endif()
+
+# The command line: turntable splits, --passes, --shadows, usage and output errors, -v, and the
+# man page covering every option of --help.
+foreach(case turntable_split passes shadows usage_errors bad_output verbose help_and_man)
+  add_test(NAME render_cli_${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
+                   $<TARGET_FILE:softgl-render> ${ASSIMP_MODELS_DIR}
+                   ${PROJECT_SOURCE_DIR}/tools/render/softgl-render.1 ${case})
+  set_tests_properties(render_cli_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+                       LABELS render)
+  if(SOFTGL_SANITIZE)
+    set_tests_properties(render_cli_${case} PROPERTIES
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+  endif()
+endforeach()

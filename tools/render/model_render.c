@@ -93,10 +93,6 @@ int sgl_render_model(const char *prog, const struct render_opts *o)
         snprintf(out, sizeof out, "%s", o->output);
     else
         default_output(o->model, out, sizeof out);
-    if (o->passes && (o->shading == RENDER_WIRE || o->shading == RENDER_HIDDEN_LINE)) {
-        fprintf(stderr, "%s: --passes needs lit shading (flat, smooth or phong)\n", prog);
-        return 2;
-    }
 
     limit_memory();
     double t0 = now();

@@ -26,14 +26,17 @@ void render_usage(FILE *f, const char *prog)
         "                        repeat up to %d times; replaces the default three-point lights\n"
         "  --background COLOR    clear colour: R,G,B[,A] in 0..1 or #RRGGBB\n"
         "  --no-texture          ignore the model's textures\n"
-        "  --shadows             cast shadows\n"
+        "  --shadows             shadows from the key light (the first light switched on) on the\n"
+        "                        model and on a floor under it, through a depth-texture shadow map\n"
         "  --cull                cull back faces\n"
         "  --frames N            a turntable of N frames written as FILE_%%03d.png\n"
         "  --frame-range A:B     render only frames A..B (0-based, inclusive) of the turntable;\n"
         "                        frames are bit-identical wherever they are rendered\n"
-        "  --passes              also write the ambient, diffuse, specular and shadow terms as\n"
-        "                        FILE_ambient.png, FILE_diffuse.png, FILE_specular.png, FILE_shadow.png\n"
-        "  --threads N           renderer threads (when the renderer has threads)\n"
+        "  --passes              also write the lighting terms as FILE_ambient.png (with emission),\n"
+        "                        FILE_diffuse.png and FILE_specular.png on black, which add up to\n"
+        "                        the image before clamping, and FILE_shadow.png, the key light's\n"
+        "                        shadow mask (white lit, black shadowed); needs lit shading\n"
+        "  --threads N           renderer threads; softgl renders on one thread, so N must be 1\n"
         "  -v                    print timing and triangle counts\n"
         "  --showcase NAME       render one showcase sheet alone (see --list)\n"
         "  --list                name the showcase sheets and exit\n"
@@ -231,6 +234,8 @@ int render_parse_options(struct render_opts *o, int argc, char **argv)
         } else if (!strcmp(name, "--threads")) {
             if (parse_int(val, 1, 1024, &o->threads) < 0)
                 return bad(prog, name, val, "expected a thread count in 1..1024");
+            if (o->threads > 1)
+                return bad(prog, name, val, "softgl renders on one thread; only 1 is possible");
         } else if (!strcmp(name, "--showcase")) {
             o->showcase = val;
         } else if (!strcmp(name, "--list")) {
@@ -238,6 +243,11 @@ int render_parse_options(struct render_opts *o, int argc, char **argv)
         } else {
             return bad(prog, "option", a, "unknown option");
         }
+    }
+    if (o->passes && (o->shading == RENDER_WIRE || o->shading == RENDER_HIDDEN_LINE)) {
+        fprintf(stderr, "%s: --passes needs lit shading (flat, smooth or phong)\ntry '%s --help'\n",
+                prog, prog);
+        return 2;
     }
     if (o->frame_first >= 0 && !o->frames) {
         fprintf(stderr, "%s: --frame-range needs --frames N\ntry '%s --help'\n", prog, prog);
