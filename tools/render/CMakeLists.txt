@@ -62,3 +62,4 @@ else()
 endif()
 
 install(TARGETS softgl-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/softgl-render.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
