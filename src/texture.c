@@ -466,9 +466,11 @@ bool sgl_tex_image_define(sgl_tex_image *img, GLenum internal_format, int width,
                           int border, const float *src)
 {
     sgl_tex_format f;
-    bool ok = sgl_tex_format_lookup(internal_format, &f);
-    assert(ok && width >= 0 && height >= 0 && (border == 0 || border == 1));
-    (void)ok;
+    assert(width >= 0 && height >= 0 && (border == 0 || border == 1));
+    if (!sgl_tex_format_lookup(internal_format, &f)) {
+        assert(!"the caller validates the internal format");
+        return false;
+    }
     if (width == 0 || height == 0) {
         /* A zero-sized image is the same as none (spec 3.8.1); its format is still recorded. */
         sgl_tex_image_free(img);
@@ -501,10 +503,12 @@ bool sgl_tex_image_define(sgl_tex_image *img, GLenum internal_format, int width,
 void sgl_tex_image_sub(sgl_tex_image *img, int x, int y, int w, int h, const float *src)
 {
     sgl_tex_format f;
-    bool ok = sgl_tex_format_lookup(img->internal_format, &f);
-    assert(ok && x >= -img->border && y >= -img->border &&
-           x + w <= img->width + img->border && y + h <= img->height + img->border);
-    (void)ok;
+    assert(x >= -img->border && y >= -img->border && x + w <= img->width + img->border &&
+           y + h <= img->height + img->border);
+    if (!sgl_tex_format_lookup(img->internal_format, &f)) {
+        assert(!"images are only defined with valid formats");
+        return;
+    }
     int stride = img->width + 2 * img->border;
     for (int j = 0; j < h; j++) {
         size_t row = (size_t)(y + j + img->border) * (size_t)stride + (size_t)(x + img->border);
