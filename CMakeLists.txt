@@ -125,11 +125,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/softglConfig.cmake
         ${CMAKE_CURRENT_BINARY_DIR}/softglConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/softgl)
 
-# ---- the example programs (the README's main job until the command-line tools exist) ----
+# ---- the example programs and the command-line tools ----
 find_package(PNG)
 if(PNG_FOUND)
   # Argument parsing, the OSMesa context and PNG output, shared by every example.
-  add_library(softgl_example STATIC examples/example.c)
+  add_library(softgl_example STATIC examples/example.c tools/render/image.c)
+  target_include_directories(softgl_example PRIVATE tools/render)
   target_link_libraries(softgl_example PUBLIC softgl PNG::PNG)
   add_executable(lit_scene examples/lit_scene.c)
   target_link_libraries(lit_scene PRIVATE softgl_example m)

@@ -1,9 +1,11 @@
-/* example.c - the main() of the example programs: arguments, OSMesa context, PNG output. */
+/* example.c - the main() of the example programs: arguments, OSMesa context, PNG output
+ * (softgl-render's writer, tools/render/image.c). */
 #include "example.h"
+
+#include "image.h" /* tools/render: PNG output through a temporary file */
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
-#include <png.h>
 #include <stdio.h>
 #include <math.h>
 #include <stdlib.h>
@@ -63,32 +65,6 @@ void ex_perspective(double fovy, double aspect, double znear, double zfar)
     glFrustum(-r, r, -t, t, znear, zfar);
 }
 
-static int write_png(const char *path, const unsigned char *rgba, int w, int h)
-{
-    FILE *f = fopen(path, "wb");
-    if (!f) {
-        perror(path);
-        return 1;
-    }
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
-    png_infop info = png ? png_create_info_struct(png) : NULL;
-    if (!png || !info || setjmp(png_jmpbuf(png))) {
-        fprintf(stderr, "%s: cannot write PNG\n", path);
-        png_destroy_write_struct(&png, &info);
-        fclose(f);
-        return 1;
-    }
-    png_init_io(png, f);
-    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGBA,
-                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    png_write_info(png, info);
-    for (int y = h - 1; y >= 0; y--) /* OSMesa rows are bottom-up, PNG rows top-down */
-        png_write_row(png, rgba + (size_t)y * (size_t)w * 4);
-    png_write_end(png, NULL);
-    png_destroy_write_struct(&png, &info);
-    return fclose(f) == 0 ? 0 : 1;
-}
-
 int example_run(const example *ex, int argc, char **argv)
 {
     const char *out = argc > 1 ? argv[1] : ex->default_output;
@@ -110,7 +86,7 @@ int example_run(const example *ex, int argc, char **argv)
     int rc = ex->draw(w, h);
     if (rc == 0) {
         glFinish();
-        rc = write_png(out, buf, w, h);
+        rc = render_write_image(out, buf, w, h);
     }
     if (rc == 0)
         printf("wrote %s (%dx%d): %s, rendered by %s\n", out, w, h, ex->what,

@@ -18,28 +18,28 @@ if(NOT SOFTGL_SANITIZE)
   list(APPEND cases out_of_memory_off)
 endif()
 foreach(case ${cases})
-  add_test(NAME render_model_${case}
+  add_test(NAME render.model.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/model_test.py
                    $<TARGET_FILE:softgl-render> ${ASSIMP_MODELS_DIR} ${case})
-  set_tests_properties(render_model_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+  set_tests_properties(render.model.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
                        LABELS render)
   if(SOFTGL_SANITIZE)
-    set_tests_properties(render_model_${case} PROPERTIES
+    set_tests_properties(render.model.${case} PROPERTIES
                          ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
   endif()
 endforeach()
 
 # Every file of assimp-testmodels renders or is refused with a message, none crashes or hangs;
 # the refused ones are listed, with reasons, in expected_failures.txt.
-add_test(NAME render_model_every_testmodel
+add_test(NAME render.every_testmodel
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_test.py
                  $<TARGET_FILE:softgl-render> ${ASSIMP_MODELS_DIR} 2)
-set_tests_properties(render_model_every_testmodel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200
+set_tests_properties(render.every_testmodel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200
                      LABELS render)
 if(SOFTGL_SANITIZE)
   # assimp's OutOfMemory.off cannot fail cleanly under ASan (see above), and assimp leaks in
   # some importers (lsan.supp).
-  set_tests_properties(render_model_every_testmodel PROPERTIES ENVIRONMENT
+  set_tests_properties(render.every_testmodel PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;SGL_SWEEP_SKIP=invalid/OutOfMemory.off")
 endif()
 
@@ -53,15 +53,15 @@ if(TARGET softgl-render-mesa AND TARGET imgcmp)
       wuson_ply_smooth wuson_ply_flat_ortho wuson_ply_shadows_passes wuson_ply_lights_cull
       box_gltf_textured box_glb_embedded spider_stl spider_obj_turntable)
   foreach(case ${compare_cases})
-    add_test(NAME render_mesa_${case}
+    add_test(NAME render.mesa.${case}
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_test.py
                      $<TARGET_FILE:softgl-render> $<TARGET_FILE:softgl-render-mesa>
                      $<TARGET_FILE:imgcmp> ${ASSIMP_MODELS_DIR}
                      ${CMAKE_CURRENT_BINARY_DIR}/compare ${case})
-    set_tests_properties(render_mesa_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    set_tests_properties(render.mesa.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
                          LABELS render)
     if(SOFTGL_SANITIZE)
-      set_tests_properties(render_mesa_${case} PROPERTIES
+      set_tests_properties(render.mesa.${case} PROPERTIES
         ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
     endif()
   endforeach()
@@ -70,25 +70,25 @@ endif()
 # The README shows docs/showcase.png: it must still be what softgl-render draws (same
 # thresholds), so a renderer change that alters the showcase also updates the picture.
 if(TARGET imgcmp)
-  add_test(NAME render_showcase_readme_image
+  add_test(NAME render.readme_image
            COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:softgl-render>
                    -DIMGCMP=$<TARGET_FILE:imgcmp> -DREFERENCE=${PROJECT_SOURCE_DIR}/docs/showcase.png
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/readme_showcase.png
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_image.cmake)
-  set_tests_properties(render_showcase_readme_image PROPERTIES LABELS render TIMEOUT 300)
+  set_tests_properties(render.readme_image PROPERTIES LABELS render TIMEOUT 300)
 endif()
 
 # The command line: turntable splits, --passes, --shadows, usage and output errors, -v, and the
 # man page covering every option of --help.
 foreach(case turntable_split passes shadows usage_errors bad_output verbose help_and_man)
-  add_test(NAME render_cli_${case}
+  add_test(NAME render.cli.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
                    $<TARGET_FILE:softgl-render> ${ASSIMP_MODELS_DIR}
                    ${PROJECT_SOURCE_DIR}/tools/render/softgl-render.1 ${case})
-  set_tests_properties(render_cli_${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+  set_tests_properties(render.cli.${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
                        LABELS render)
   if(SOFTGL_SANITIZE)
-    set_tests_properties(render_cli_${case} PROPERTIES
+    set_tests_properties(render.cli.${case} PROPERTIES
       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
   endif()
 endforeach()

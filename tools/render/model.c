@@ -3,6 +3,9 @@
  * and lights or a bounding-sphere orbit with three-point lights, and shadows from a depth
  * texture. Used by softgl-render MODEL and softgl-view through model.h; plain GL 1.x only (no
  * GLU, no OSMesa), so the same source links to softgl and to Mesa. */
+/* sysconf, setrlimit and strcasecmp (POSIX), hidden by -std=c11 otherwise */
+#define _POSIX_C_SOURCE 200809L
+
 #include "model.h"
 
 #include "image_load.h"
@@ -18,6 +21,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #ifndef GL_PHONG_WIN
 #define GL_PHONG_WIN 0x80EA /* GL_WIN_phong_shading: softgl's per-pixel lighting */
@@ -70,6 +75,35 @@ struct frame {
 static const GLfloat identity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
 
 /* ---- loading ---- */
+
+/* AddressSanitizer maps terabytes of shadow memory, so an address-space limit would break it. */
+#if defined(__SANITIZE_ADDRESS__)
+#define UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define UNDER_ASAN 1
+#endif
+#endif
+
+/* Some broken files make assimp reserve memory for the count their header claims (assimp's
+ * invalid/OutOfMemory.off asks for ~10^12 vertices). With Linux overcommit that does not fail
+ * but slowly fills memory; a cap on the address space (physical memory, at most 8 GiB, never
+ * raising a lower limit) turns it into std::bad_alloc, which assimp reports as an error. */
+void model_limit_memory(void)
+{
+#ifndef UNDER_ASAN
+    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    rlim_t cap = (rlim_t)8 << 30;
+    if (pages > 0 && page > 0 && (rlim_t)pages * (rlim_t)page < cap)
+        cap = (rlim_t)pages * (rlim_t)page;
+    struct rlimit rl;
+    if (getrlimit(RLIMIT_AS, &rl) == 0 && (rl.rlim_cur == RLIM_INFINITY || rl.rlim_cur > cap)) {
+        rl.rlim_cur = cap;
+        setrlimit(RLIMIT_AS, &rl);
+    }
+#endif
+}
+
 
 static int build_indices(struct model *m)
 {

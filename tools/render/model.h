@@ -5,6 +5,8 @@
 
 #include "options.h"
 
+#define MODEL_DEFAULT_AZIMUTH 30 /* degrees: the orbit camera without --view */
+
 struct model; /* opaque: the imported scene, its GL index arrays, textures and bounds */
 
 /* The light terms a draw adds up (model_view.terms), for --passes. */
@@ -32,6 +34,10 @@ struct model_view {
     unsigned terms;           /* enum model_term bits; MODEL_TERM_ALL normally */
 };
 
+/* Caps the process's address space (physical memory, at most 8 GiB; not under ASan) so that a
+ * broken file whose header asks assimp for absurd amounts of memory fails to import instead of
+ * filling memory. Call once before model_load. */
+void model_limit_memory(void);
 /* Imports path. On failure prints one line "prog: path: reason" and returns NULL. */
 struct model *model_load(const char *prog, const char *path);
 /* Decodes and uploads the textures; needs the GL context current. Returns 0, or 1 after one

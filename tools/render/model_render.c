@@ -13,41 +13,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
 
 #define DEFAULT_WIDTH 800
 #define DEFAULT_HEIGHT 600
-#define DEFAULT_AZIMUTH 30 /* degrees; the turntable starts there */
-
-/* AddressSanitizer maps terabytes of shadow memory, so an address-space limit would break it. */
-#if defined(__SANITIZE_ADDRESS__)
-#define UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define UNDER_ASAN 1
-#endif
-#endif
-
-/* Some broken files make assimp reserve memory for the count their header claims (assimp's
- * invalid/OutOfMemory.off asks for ~10^12 vertices). With Linux overcommit that does not fail
- * but slowly fills memory; a cap on the address space (physical memory, at most 8 GiB, never
- * raising a lower limit) turns it into std::bad_alloc, which assimp reports as an error. */
-static void limit_memory(void)
-{
-#ifndef UNDER_ASAN
-    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-    rlim_t cap = (rlim_t)8 << 30;
-    if (pages > 0 && page > 0 && (rlim_t)pages * (rlim_t)page < cap)
-        cap = (rlim_t)pages * (rlim_t)page;
-    struct rlimit rl;
-    if (getrlimit(RLIMIT_AS, &rl) == 0 && (rl.rlim_cur == RLIM_INFINITY || rl.rlim_cur > cap)) {
-        rl.rlim_cur = cap;
-        setrlimit(RLIMIT_AS, &rl);
-    }
-#endif
-}
 
 /* FILE.png -> FILE<suffix>.png: the suffix (_007, _diffuse) goes before the extension. */
 static void insert_suffix(const char *out, const char *suffix, char *buf, size_t size)
@@ -94,7 +64,7 @@ int sgl_render_model(const char *prog, const struct render_opts *o)
     else
         default_output(o->model, out, sizeof out);
 
-    limit_memory();
+    model_limit_memory();
     double t0 = now();
     struct model *m = model_load(prog, o->model);
     if (!m)
@@ -118,7 +88,7 @@ int sgl_render_model(const char *prog, const struct render_opts *o)
         last = o->frame_last >= 0 && o->frame_last < o->frames ? o->frame_last : o->frames - 1;
     }
     int progress = o->frames > 0 && isatty(2);
-    float az0 = o->view_set ? o->azimuth : DEFAULT_AZIMUTH;
+    float az0 = o->view_set ? o->azimuth : MODEL_DEFAULT_AZIMUTH;
     int npasses = o->passes ? (int)(sizeof term_passes / sizeof *term_passes) : 0;
     for (int f = first; rc == 0 && f <= last; f++) {
         /* The turntable's angle depends only on the frame number, so frames rendered on

@@ -109,6 +109,14 @@ static int bad(const char *prog, const char *opt, const char *val, const char *w
 static const char *const with_value[] = {"-o", "--size", "--shading", "--projection", "--view",
     "--fov", "--light", "--background", "--frames", "--frame-range", "--threads", "--showcase"};
 
+int render_option_takes_value(const char *name)
+{
+    for (size_t k = 0; k < sizeof with_value / sizeof *with_value; k++)
+        if (!strcmp(name, with_value[k]))
+            return 1;
+    return 0;
+}
+
 int render_parse_options(struct render_opts *o, int argc, char **argv)
 {
     const char *prog = argc > 0 ? argv[0] : "softgl-render";
@@ -142,10 +150,7 @@ int render_parse_options(struct render_opts *o, int argc, char **argv)
             return bad(prog, "option", a, "unknown option");
         memcpy(name, a, nlen);
         name[nlen] = '\0';
-        int takes = 0;
-        for (size_t k = 0; k < sizeof with_value / sizeof *with_value; k++)
-            takes |= !strcmp(name, with_value[k]);
-        if (takes) {
+        if (render_option_takes_value(name)) {
             if (eq)
                 val = eq + 1;
             else if (i + 1 < argc)

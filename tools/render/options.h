@@ -39,5 +39,7 @@ struct render_opts {
  * a usage error to stderr (exit 2). */
 int render_parse_options(struct render_opts *o, int argc, char **argv);
 void render_usage(FILE *f, const char *prog);
+/* Whether option name (e.g. "--view", without "=value") takes a value. */
+int render_option_takes_value(const char *name);
 
 #endif
