@@ -918,11 +918,9 @@ static void draw_node(const struct draw *d, const struct aiNode *node, int depth
 
 /* The floor that receives shadows: a grey square under the model's bounding box, split into
  * quads so that per-vertex lighting can follow positional and spot lights across it. */
-static void draw_floor(const struct model *m, const struct frame *fr, enum pass pass,
-                       int emission)
+static void draw_floor(const struct model *m, const struct frame *fr, enum pass pass)
 {
-    (void)emission; /* the floor emits nothing */
-    if (pass == PASS_LIT) {
+    if (pass == PASS_LIT) { /* a matte grey that emits nothing */
         static const GLfloat grey[4] = {0.62f, 0.62f, 0.6f, 1}, black[4] = {0, 0, 0, 1},
                              spec[4] = {0.15f, 0.15f, 0.15f, 1};
         glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, grey);
@@ -979,17 +977,22 @@ static int shadow_pass(struct model *m, const struct frame *fr, int w, int h,
     const GLfloat *lp = fr->lights[fr->key].pos;
     float l3[3] = {lp[0], lp[1], lp[2]}, lw[3];
     xform(inv, l3, lp[3] != 0 ? 1.0f : 0.0f, lw);
-    float r = m->radius, reach = FLOOR_HALF * 1.5f * r; /* the floor's corners */
+    /* The floor's corners lie FLOOR_HALF * sqrt(2) radii from the centre: the light's depth
+     * range reaches a little beyond. */
+    float r = m->radius, reach = FLOOR_HALF * 1.5f * r;
     float eye[3], dir[3];
     glMatrixMode(GL_PROJECTION);
     glPushMatrix();
     glLoadIdentity();
+    /* The map covers the bounding sphere with a 5% margin, so its edge texels stay empty (far):
+     * floor points outside it, clamped to the edge, are lit. */
     if (lp[3] == 0) { /* directional: an orthographic box around the bounding sphere */
         normalize3(lw);
         for (int k = 0; k < 3; k++)
             eye[k] = m->center[k] + lw[k] * reach, dir[k] = -lw[k];
-        glOrtho(-r, r, -r, r, 0, 2 * reach);
-    } else { /* positional: a frustum from the light through the bounding sphere */
+        glOrtho(-1.05 * r, 1.05 * r, -1.05 * r, 1.05 * r, 0, 2 * reach);
+    } else { /* positional: a frustum from the light through the bounding sphere; a light
+              * inside the sphere gets a wide 150-degree frustum, the most that stays usable */
         if (lp[3] != 1)
             for (int k = 0; k < 3; k++)
                 lw[k] /= lp[3];
@@ -1011,7 +1014,8 @@ static int shadow_pass(struct model *m, const struct frame *fr, int w, int h,
     glClear(GL_DEPTH_BUFFER_BIT);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     glDisable(GL_LIGHTING);
-    /* pushes stored depths back so lit surfaces do not shadow themselves */
+    /* Pushes stored depths back so lit surfaces do not shadow themselves: the factor covers
+     * surfaces at a slant to the light, the units a few steps of the 24-bit depth buffer. */
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(2, 4);
     struct draw d = {m, PASS_DEPTH, 0, 0};
@@ -1090,7 +1094,7 @@ static void draw_scene(const struct model *m, const struct frame *fr, const stru
     glLoadMatrixf(fr->view);
     draw_node(d, m->scene->mRootNode, 0);
     if (floor)
-        draw_floor(m, fr, d->pass, d->emission);
+        draw_floor(m, fr, d->pass);
 }
 
 void model_draw(struct model *m, const struct model_view *v, int w, int h)
@@ -1110,6 +1114,7 @@ void model_draw(struct model *m, const struct model_view *v, int w, int h)
     for (int i = 0; i < fr.nlights && fr.key < 0; i++)
         if (!(v->lights_off >> i & 1))
             fr.key = i;
+    /* just under the lowest vertex, so that feet standing on y = lo do not z-fight the floor */
     fr.floor_y = m->lo[1] - 0.002f * m->radius;
     int lit = v->shading != RENDER_WIRE && v->shading != RENDER_HIDDEN_LINE;
     int shadow_only = v->terms == MODEL_TERM_SHADOW;
