@@ -616,6 +616,17 @@ static void blend_linear(sgl_context *ctx, sgl_frag_block *b)
     }
 }
 
+/* GL_ONE, GL_ONE, GL_FUNC_ADD (additive multipass lighting): blend_linear's result with
+ * mul255(x, 255) == x, without the factor arithmetic. */
+static void blend_add(sgl_context *ctx, sgl_frag_block *b)
+{
+    int32_t s[4][64], d[4][64];
+    blend_inputs(ctx, b, s, d);
+    for (int c = 0; c < 4; c++)
+        for (int p = frag_begin(b); p < frag_end(b); p++)
+            b->color[c][p] = (float)clamp255(s[c][p] + d[c][p]) * (1.0f / 255.0f);
+}
+
 #define SGL_BLEND_MINMAX_TEMPLATE(name, op)                                                       \
     static void blend_##name(sgl_context *ctx, sgl_frag_block *b)                                 \
     {                                                                                             \
@@ -864,7 +875,11 @@ void sgl_fragment_validate(sgl_context *ctx)
         case GL_MIN: rs->blend = blend_min; break;
         case GL_MAX: rs->blend = blend_max; break;
         default:
-            rs->blend = blend_linear;
+            rs->blend = ctx->blend_eq_rgb == GL_FUNC_ADD && ctx->blend_src_rgb == GL_ONE &&
+                                ctx->blend_dst_rgb == GL_ONE && ctx->blend_src_alpha == GL_ONE &&
+                                ctx->blend_dst_alpha == GL_ONE
+                            ? blend_add
+                            : blend_linear;
             rs->bsign[0] = ctx->blend_eq_rgb == GL_FUNC_REVERSE_SUBTRACT ? -1 : 1;
             rs->bsign[1] = ctx->blend_eq_rgb == GL_FUNC_SUBTRACT ? -1 : 1;
             break;

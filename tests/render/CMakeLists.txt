@@ -8,7 +8,7 @@ if(NOT Python3_Interpreter_FOUND OR NOT TARGET softgl-render)
   return()
 endif()
 set(ASSIMP_MODELS_DIR /usr/share/assimp/models CACHE PATH "assimp-testmodels' model directory")
-set(cases spider_obj wuson_ply box_gltf box_glb_embedded spider_stl cameras_gltf missing_file
+set(cases spider_obj wuson_ply box_gltf box_glb_embedded spider_stl cameras_gltf camera_collada missing_file
     empty_obj malformed_obj not_a_model bad_texture missing_texture)
 # assimp's OutOfMemory.off makes it reserve ~16 GB, which softgl-render turns into bad_alloc with
 # an address-space limit. Under AddressSanitizer there is no such limit (the shadow memory needs
@@ -92,3 +92,7 @@ foreach(case turntable_split passes shadows usage_errors bad_output verbose help
       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
   endif()
 endforeach()
+
+# The texture decoders (PNG, JPEG, TGA, BMP) on built variants and corrupted files, and a
+# Collada model with a TGA texture.
+include(${CMAKE_CURRENT_SOURCE_DIR}/image_load.cmake)

@@ -13,7 +13,9 @@ import sys
 import tempfile
 
 # name: (file under MODELS_DIR, expectation). "ok" renders, "textured" renders and its texture
-# shows, "fail" is bad input. "@badjpeg" is the spider OBJ with its JPEG texture cut short
+# shows, "framed" renders through the file's camera with the model filling a fair part of the
+# image (the Collada duck's camera, yfov 37.8 degrees, shows it over about 7% of the pixels; a
+# field of view read as a half angle shrinks it below 1%), "fail" is bad input. "@badjpeg" is the spider OBJ with its JPEG texture cut short
 # (bad input), "@nojpeg" the same without that file (a warning, drawn untextured).
 CASES = {
     "spider_obj": ("OBJ/spider.obj", "textured"),
@@ -22,6 +24,7 @@ CASES = {
     "box_glb_embedded": ("glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", "textured"),
     "spider_stl": ("STL/Spider_binary.stl", "ok"),
     "cameras_gltf": ("glTF2/cameras/Cameras.gltf", "ok"),
+    "camera_collada": ("Collada/duck.dae", "framed"),
     "missing_file": ("no/such/model.obj", "fail"),
     "empty_obj": ("invalid/empty.obj", "fail"),
     "malformed_obj": ("invalid/malformed.obj", "fail"),
@@ -122,6 +125,10 @@ def main():
             return 1
         if cover < 0.005:
             print(f"FAIL: {case}: the image is blank")
+            return 1
+        if expect == "framed" and not 0.04 <= cover <= 0.15:
+            print(f"FAIL: {case}: the file's camera shows the model over {100 * cover:.1f}% of the "
+                  "image, expected 4..15%")
             return 1
         if expect == "textured":
             plain = os.path.join(tmp, "plain.ppm")

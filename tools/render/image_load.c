@@ -1,10 +1,15 @@
-/* image_load.c - decodes a model's textures, PNG with libpng's simplified API and JPEG with
- * libjpeg, to RGBA8; every failure comes back as a reason string, never as a crash or exit. */
+/* image_load.c - decodes a model's textures to RGBA8: PNG with libpng's simplified API, JPEG
+ * with libjpeg, TGA and BMP by the readers below (written from the Truevision TGA 2.0 and
+ * Microsoft BMP specifications); every failure comes back as a reason string, never as a
+ * crash or exit, and no input makes a reader look outside the data it was given. */
 #include "image_load.h"
 
+#include <ctype.h>
 #include <errno.h>
 #include <png.h>
 #include <setjmp.h>
+#include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -157,8 +162,593 @@ static int decode_jpeg(const unsigned char *data, size_t size, struct sgl_image 
 }
 #endif
 
-int sgl_image_decode(const unsigned char *data, size_t size, struct sgl_image *img, char *err,
-                     size_t err_size)
+/* ---- Shared by the TGA and BMP readers. Both formats store little-endian fields; every read
+ * below is preceded by a check that the bytes are there, so hostile data never reads past
+ * data + size. ---- */
+
+static unsigned get16(const unsigned char *p)
+{
+    return p[0] | (unsigned)p[1] << 8;
+}
+
+static uint32_t get32(const unsigned char *p)
+{
+    return p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
+
+/* A channel value v in 0..max (max = 2^n - 1 for an n-bit field, 1 <= n <= 32) widened to 8
+ * bits, rounded to nearest: for 5 bits 0 -> 0, 16 -> 132, 31 -> 255. 64-bit arithmetic because
+ * v * 255 overflows 32 bits for fields wider than 24 bits. */
+static unsigned char widen(uint32_t v, uint32_t max)
+{
+    return (unsigned char)(((uint64_t)v * 255 + max / 2) / max);
+}
+
+/* Frees what the decoder allocated for img, writes the reason and returns SGL_IMAGE_BAD. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 4, 5)))
+#endif
+static int bad_image(struct sgl_image *img, char *err, size_t err_size, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, err_size, fmt, ap);
+    va_end(ap);
+    sgl_image_free(img);
+    return SGL_IMAGE_BAD;
+}
+
+/* Allocates img's pixels once the header's size is known to be in range (both sides 1 ..
+ * MAX_SIDE) and, where that can be known, the data long enough for them. */
+static int alloc_image(struct sgl_image *img, unsigned w, unsigned h, const char *format,
+                       char *err, size_t err_size)
+{
+    img->rgba = malloc((size_t)w * h * 4);
+    if (!img->rgba) {
+        snprintf(err, err_size, "out of memory for a %ux%u %s", w, h, format);
+        return SGL_IMAGE_BAD;
+    }
+    img->width = (int)w;
+    img->height = (int)h;
+    return 0;
+}
+
+/* ---- TGA (Truevision TGA 2.0): an 18-byte header, the image ID (skipped), the colour map,
+ * the pixels (raw or in run-length packets), and in 2.0 files an extension area found through
+ * a 26-byte footer. TGA has no signature: data is TGA only when its header is self-consistent
+ * (tga_header_fault) and no other format's signature matched. ---- */
+
+enum {
+    TGA_HEADER = 18,   /* bytes of the fixed header */
+    TGA_FOOTER = 26,   /* extension offset, developer offset, "TRUEVISION-XFILE.\0" */
+    TGA_EXT_SIZE = 495 /* bytes of a 2.0 extension area; its attributes type is the last */
+};
+
+struct tga_header {
+    unsigned id_len;     /* bytes of image ID after the header */
+    unsigned cmap_type;  /* 1: a colour map follows the ID (0: none) */
+    unsigned type; /* 1/2/3 colour-mapped/true-colour/grey, 9/10/11 the same run-length coded */
+    unsigned cmap_first; /* pixel value that selects the map's first entry */
+    unsigned cmap_len;   /* entries in the map */
+    unsigned cmap_bits;  /* bits per map entry: 15, 16, 24 or 32 */
+    unsigned width, height; /* in pixels */
+    unsigned bits;       /* bits per pixel */
+    unsigned alpha_bits; /* descriptor bits 0-3: attribute (alpha) bits per pixel or entry */
+    int right_to_left;   /* descriptor bit 4: each row stored from its right end */
+    int top_down;        /* descriptor bit 5: the first row stored is the top one */
+    unsigned reserved;   /* descriptor bits 6-7: interleaving in TGA 1, zero in 2.0 */
+};
+
+static void tga_read_header(const unsigned char *d, struct tga_header *h)
+{
+    h->id_len = d[0];
+    h->cmap_type = d[1];
+    h->type = d[2];
+    h->cmap_first = get16(d + 3);
+    h->cmap_len = get16(d + 5);
+    h->cmap_bits = d[7];
+    /* d[8..11]: the screen origin, irrelevant to a texture */
+    h->width = get16(d + 12);
+    h->height = get16(d + 14);
+    h->bits = d[16];
+    h->alpha_bits = d[17] & 15;
+    h->right_to_left = d[17] >> 4 & 1;
+    h->top_down = d[17] >> 5 & 1;
+    h->reserved = d[17] >> 6;
+}
+
+static int tga_colour_bits(unsigned bits)
+{
+    return bits == 15 || bits == 16 || bits == 24 || bits == 32;
+}
+
+/* Why the header is not a TGA header, or NULL when it is one: a known image type, a colour
+ * map exactly when the type needs one (true-colour and grey images may carry one, unused), a
+ * pixel depth the type allows, a nonzero size and TGA 2.0's zero reserved bits. Random data
+ * rarely passes (the colour map and image type bytes alone admit 12 of their 65536 values),
+ * which matters since data taken for TGA becomes bad input instead of an unsupported texture. */
+static const char *tga_header_fault(const struct tga_header *h)
+{
+    unsigned base = h->type & ~8u;
+    if (h->type > 11 || base < 1 || base > 3)
+        return "unknown image type";
+    if (h->cmap_type > 1)
+        return "colour map type not 0 or 1";
+    if (h->cmap_type == 1 && (!tga_colour_bits(h->cmap_bits) || h->cmap_len == 0))
+        return "bad colour map size";
+    if (h->cmap_type == 0 && h->cmap_len != 0)
+        return "colour map length without a colour map";
+    if (base == 1 && (h->cmap_type != 1 || (h->bits != 8 && h->bits != 16)))
+        return "colour-mapped image without a colour map or 8/16-bit indices";
+    if (base == 2 && !tga_colour_bits(h->bits))
+        return "true-colour image not of 15, 16, 24 or 32 bits per pixel";
+    if (base == 3 && h->bits != 8 && h->bits != 16)
+        return "grey image not of 8 or 16 bits per pixel";
+    if (h->width == 0 || h->height == 0)
+        return "zero width or height";
+    if (h->alpha_bits > 8 || h->reserved)
+        return "bad image descriptor";
+    return NULL;
+}
+
+/* The attributes type of the TGA 2.0 extension area (0: no alpha, 1 and 2: undefined data to
+ * ignore, 3: alpha, 4: premultiplied alpha), -1 for a file without one (no 2.0 footer, no
+ * extension area, or one too short to hold the field), -2 when the footer's offset points
+ * outside the file. */
+static int tga_attributes_type(const unsigned char *d, size_t size)
+{
+    static const char sig[18] = "TRUEVISION-XFILE.";
+    if (size < TGA_HEADER + TGA_FOOTER || memcmp(d + size - 18, sig, 18) != 0)
+        return -1;
+    uint32_t ext = get32(d + size - TGA_FOOTER);
+    if (ext == 0)
+        return -1;
+    if (ext < TGA_HEADER || size - TGA_FOOTER < TGA_EXT_SIZE ||
+        ext > size - TGA_FOOTER - TGA_EXT_SIZE)
+        return -2;
+    if (get16(d + ext) < TGA_EXT_SIZE)
+        return -1;
+    return d[ext + TGA_EXT_SIZE - 1];
+}
+
+/* One stored pixel or colour-map entry of `bits` bits to RGBA. 15/16 bits are 5-5-5 (red
+ * highest) with the attribute in bit 15; 24 and 32 bits are B, G, R (, A); grey is one byte
+ * (, alpha). with_alpha: the attribute bits are alpha, else the texel is opaque. */
+static void tga_texel(const unsigned char *p, unsigned bits, int grey, int with_alpha,
+                      unsigned char *o)
+{
+    if (grey) {
+        o[0] = o[1] = o[2] = p[0];
+        o[3] = bits == 16 && with_alpha ? p[1] : 255;
+    } else if (bits <= 16) {
+        unsigned v = get16(p);
+        o[0] = widen(v >> 10 & 31, 31);
+        o[1] = widen(v >> 5 & 31, 31);
+        o[2] = widen(v & 31, 31);
+        o[3] = !with_alpha || v & 0x8000 ? 255 : 0;
+    } else {
+        o[0] = p[2];
+        o[1] = p[1];
+        o[2] = p[0];
+        o[3] = bits == 32 && with_alpha ? p[3] : 255;
+    }
+}
+
+/* What decoding one TGA pixel needs besides its bytes. */
+struct tga_pixels {
+    const struct tga_header *h;
+    const unsigned char *map; /* colour-mapped: cmap_len RGBA entries, else NULL */
+    int grey, with_alpha;
+};
+
+/* Decodes the stored pixel at p; returns 0, or 1 for an index outside the colour map. */
+static int tga_pixel(const struct tga_pixels *t, const unsigned char *p, unsigned char *o)
+{
+    if (!t->map) {
+        tga_texel(p, t->h->bits, t->grey, t->with_alpha, o);
+        return 0;
+    }
+    unsigned v = t->h->bits == 8 ? p[0] : get16(p);
+    if (v < t->h->cmap_first || v - t->h->cmap_first >= t->h->cmap_len)
+        return 1;
+    memcpy(o, t->map + 4 * (size_t)(v - t->h->cmap_first), 4);
+    return 0;
+}
+
+/* Stores texel rgba as the k-th pixel in file order (rows bottom-up unless top_down, each row
+ * left to right unless right_to_left) into the top-down image. */
+static void tga_place(struct sgl_image *img, const struct tga_header *h, size_t k,
+                      const unsigned char *rgba)
+{
+    size_t row = k / h->width, col = k % h->width;
+    size_t y = h->top_down ? row : h->height - 1 - row;
+    size_t x = h->right_to_left ? h->width - 1 - col : col;
+    memcpy(img->rgba + (y * h->width + x) * 4, rgba, 4);
+}
+
+/* The pixels from pos, raw or run-length packets (a count byte: bit 7 set, one pixel
+ * repeated (count & 127) + 1 times, else that many raw pixels). Packets may cross rows, as
+ * many writers do, but not the image's end. */
+static int tga_read_pixels(const unsigned char *d, size_t size, size_t pos,
+                           const struct tga_pixels *t, struct sgl_image *img, char *err,
+                           size_t err_size)
+{
+    const struct tga_header *h = t->h;
+    int rle = h->type >= 9;
+    size_t npix = (size_t)h->width * h->height, bpp = (h->bits + 7) / 8;
+    /* Refuse data that cannot hold the pixels before allocating them: raw pixels take npix *
+     * bpp bytes, run-length packets (one count byte and up to 128 pixels) at least one packet
+     * of 1 + bpp bytes per 128 pixels. */
+    size_t need = rle ? (npix + 127) / 128 * (1 + bpp) : npix * bpp;
+    if (size - pos < need)
+        return bad_image(img, err, err_size,
+                         "TGA pixel data ends early (%zu bytes, %ux%u need %s%zu)", size - pos,
+                         h->width, h->height, rle ? "at least " : "", need);
+    int rc = alloc_image(img, h->width, h->height, "TGA", err, err_size);
+    if (rc)
+        return rc;
+    unsigned char px[4];
+    for (size_t k = 0; k < npix;) {
+        size_t n = 1, raw = 1;
+        if (rle) {
+            if (pos >= size)
+                return bad_image(img, err, err_size,
+                                 "TGA run-length data ends early (pixel %zu of %zu)", k, npix);
+            n = (d[pos] & 127) + 1;
+            raw = !(d[pos] & 128);
+            pos++;
+            if (n > npix - k)
+                return bad_image(img, err, err_size,
+                                 "TGA run-length packet of %zu pixels runs past the image end", n);
+        }
+        if (size - pos < (raw ? n : 1) * bpp)
+            return bad_image(img, err, err_size,
+                             "TGA run-length data ends early (pixel %zu of %zu)", k, npix);
+        for (size_t i = 0; i < n; i++, k++) {
+            if ((raw || i == 0) && tga_pixel(t, d + pos, px))
+                return bad_image(img, err, err_size,
+                                 "TGA colour map index %u outside the map's entries %u..%u",
+                                 h->bits == 8 ? d[pos] : get16(d + pos), h->cmap_first,
+                                 h->cmap_first + h->cmap_len - 1);
+            tga_place(img, h, k, px);
+            if (raw)
+                pos += bpp;
+        }
+        if (!raw)
+            pos += bpp;
+    }
+    return 0;
+}
+
+static int decode_tga(const unsigned char *d, size_t size, const struct tga_header *h,
+                      struct sgl_image *img, char *err, size_t err_size)
+{
+    unsigned base = h->type & ~8u;
+    if (h->width > MAX_SIDE || h->height > MAX_SIDE)
+        return bad_image(img, err, err_size, "TGA size %ux%u out of range", h->width, h->height);
+    size_t entry_bytes = (h->cmap_bits + 7) / 8;
+    size_t map_bytes = h->cmap_type ? h->cmap_len * entry_bytes : 0;
+    size_t pos = TGA_HEADER + h->id_len;
+    if (pos > size || size - pos < map_bytes)
+        return bad_image(img, err, err_size, "TGA data ends in the image ID or colour map");
+    int attributes = tga_attributes_type(d, size);
+    if (attributes == -2)
+        return bad_image(img, err, err_size, "TGA extension area offset past the end");
+    /* Alpha bits in the descriptor make the attribute bits alpha, unless a 2.0 extension area
+     * says they hold no alpha (types 0-2); type 4 is premultiplied, undone below. */
+    struct tga_pixels t = {h, NULL, base == 3, h->alpha_bits > 0 && attributes != 0 &&
+                                                   attributes != 1 && attributes != 2};
+    unsigned char *map = NULL;
+    if (base == 1) {
+        map = malloc((size_t)h->cmap_len * 4);
+        if (!map)
+            return bad_image(img, err, err_size, "out of memory for a TGA colour map");
+        for (size_t i = 0; i < h->cmap_len; i++)
+            tga_texel(d + pos + i * entry_bytes, h->cmap_bits, 0, t.with_alpha, map + 4 * i);
+        t.map = map;
+    }
+    int rc = tga_read_pixels(d, size, pos + map_bytes, &t, img, err, err_size);
+    free(map);
+    if (rc)
+        return rc;
+    size_t npix = (size_t)h->width * h->height;
+    if (attributes == 4 && t.with_alpha) /* premultiplied: back to straight alpha */
+        for (size_t i = 0; i < npix; i++) {
+            unsigned char *p = img->rgba + 4 * i;
+            for (int c = 0; c < 3; c++)
+                p[c] = p[3] ? (unsigned char)(p[c] >= p[3] ? 255 : (p[c] * 255 + p[3] / 2) / p[3])
+                            : 0;
+        }
+    return 0;
+}
+
+/* ---- BMP (Microsoft device-independent bitmap): a 14-byte file header ("BM", the offset of
+ * the pixels), an info header whose size gives its version (12: OS/2 BITMAPCOREHEADER, 40:
+ * BITMAPINFOHEADER, 52/56: its Adobe variants with masks, 108: V4, 124: V5), BI_BITFIELDS masks
+ * after a 40-byte header, a palette, then the pixels: rows padded to 4 bytes, bottom-up unless
+ * the height is negative, or BI_RLE8/BI_RLE4 run-length data. ---- */
+
+enum {
+    BMP_FILE_HEADER = 14,
+    BI_RGB = 0,
+    BI_RLE8 = 1,
+    BI_RLE4 = 2,
+    BI_BITFIELDS = 3,
+    BI_JPEG = 4,
+    BI_PNG = 5,
+    BI_ALPHABITFIELDS = 6
+};
+
+/* One colour channel of 16- and 32-bit pixels: value = (pixel & mask) >> shift, 0..max. */
+struct bmp_channel {
+    uint32_t mask;
+    unsigned shift;
+    uint32_t max; /* 0 for an absent channel (mask 0) */
+};
+
+/* Sets up a channel from its mask; returns 1 when the mask is not one run of bits within the
+ * pixel's `bits` bits. */
+static int bmp_channel(uint32_t mask, unsigned bits, struct bmp_channel *c)
+{
+    c->mask = mask;
+    c->shift = 0;
+    c->max = 0;
+    if (!mask)
+        return 0;
+    if (bits < 32 && mask >> bits)
+        return 1;
+    while (!(mask >> c->shift & 1))
+        c->shift++;
+    uint64_t m = (uint64_t)mask >> c->shift;
+    if (m & (m + 1))
+        return 1;
+    c->max = (uint32_t)m;
+    return 0;
+}
+
+static unsigned char bmp_value(const struct bmp_channel *c, uint32_t px, unsigned char absent)
+{
+    return c->max ? widen((px & c->mask) >> c->shift, c->max) : absent;
+}
+
+/* BI_RLE8/BI_RLE4 data from pos: runs of one index (RLE4: two alternating), and after a zero
+ * count an escape: 0 end of row, 1 end of bitmap, 2 a (dx, dy) skip, n >= 3 n literal indices
+ * padded to 16 bits. Runs may not cross a row's end; the data must end with end of bitmap.
+ * Rows are bottom-up (RLE bitmaps cannot be top-down). */
+static int bmp_rle(const unsigned char *d, size_t size, size_t pos, int rle4,
+                   const unsigned char *pal, unsigned ncolors, struct sgl_image *img, char *err,
+                   size_t err_size)
+{
+    unsigned w = (unsigned)img->width, h = (unsigned)img->height, x = 0, y = 0;
+    for (;;) {
+        if (size - pos < 2)
+            return bad_image(img, err, err_size, "BMP run-length data ends early (row %u of %u)",
+                             y, h);
+        unsigned n = d[pos], c = d[pos + 1];
+        pos += 2;
+        const unsigned char *lit = NULL; /* literal indices, or NULL for a run of c */
+        if (n == 0 && c == 0) { /* end of row */
+            if (y >= h)
+                return bad_image(img, err, err_size, "BMP run-length data past the last row");
+            x = 0;
+            y++;
+            continue;
+        }
+        if (n == 0 && c == 1) /* end of bitmap */
+            return 0;
+        if (n == 0 && c == 2) {
+            if (size - pos < 2)
+                return bad_image(img, err, err_size,
+                                 "BMP run-length data ends early (row %u of %u)", y, h);
+            unsigned dx = d[pos], dy = d[pos + 1];
+            pos += 2;
+            if (dx > w - x || dy > h - y)
+                return bad_image(img, err, err_size, "BMP run-length delta moves out of the image");
+            x += dx;
+            y += dy;
+            continue;
+        }
+        if (n == 0) { /* c >= 3 literal indices */
+            size_t bytes = rle4 ? (c + 1) / 2 : c;
+            bytes += bytes & 1;
+            if (size - pos < bytes)
+                return bad_image(img, err, err_size,
+                                 "BMP run-length data ends early (row %u of %u)", y, h);
+            lit = d + pos;
+            pos += bytes;
+            n = c;
+        }
+        if (y >= h || n > w - x)
+            return bad_image(img, err, err_size, "BMP run-length data runs past the end of row %u",
+                             y);
+        unsigned char *o = img->rgba + ((size_t)(h - 1 - y) * w + x) * 4;
+        for (unsigned i = 0; i < n; i++, o += 4) {
+            unsigned idx;
+            if (lit)
+                idx = rle4 ? lit[i / 2] >> (i & 1 ? 0 : 4) & 15 : lit[i];
+            else
+                idx = rle4 ? c >> (i & 1 ? 0 : 4) & 15 : c;
+            if (idx >= ncolors)
+                return bad_image(img, err, err_size, "BMP palette index %u beyond its %u colours",
+                                 idx, ncolors);
+            memcpy(o, pal + 4 * idx, 4);
+        }
+        x += n;
+    }
+}
+
+static int decode_bmp(const unsigned char *d, size_t size, struct sgl_image *img, char *err,
+                      size_t err_size)
+{
+    if (size < BMP_FILE_HEADER + 4)
+        return bad_image(img, err, err_size, "BMP data ends in its file header");
+    uint32_t off = get32(d + 10), hsize = get32(d + 14);
+    int core = hsize == 12;
+    if (!core && hsize != 40 && hsize != 52 && hsize != 56 && hsize != 108 && hsize != 124) {
+        snprintf(err, err_size, "BMP info header of %u bytes (not a version read)",
+                 (unsigned)hsize);
+        return SGL_IMAGE_UNSUPPORTED;
+    }
+    if (size - BMP_FILE_HEADER < hsize)
+        return bad_image(img, err, err_size, "BMP data ends in its info header");
+    const unsigned char *ih = d + BMP_FILE_HEADER;
+    int64_t w, h;
+    unsigned bits;
+    uint32_t comp = BI_RGB, used = 0;
+    if (core) {
+        w = get16(ih + 4);
+        h = get16(ih + 6);
+        bits = get16(ih + 10);
+    } else {
+        w = (int32_t)get32(ih + 4);
+        h = (int32_t)get32(ih + 8);
+        bits = get16(ih + 14);
+        comp = get32(ih + 16);
+        used = get32(ih + 32);
+    }
+    int top_down = h < 0;
+    if (top_down)
+        h = -h;
+    if (w < 1 || h < 1 || w > MAX_SIDE || h > MAX_SIDE)
+        return bad_image(img, err, err_size, "BMP size %lldx%lld out of range", (long long)w,
+                         (long long)(top_down ? -h : h));
+    if (comp == BI_JPEG || comp == BI_PNG) {
+        snprintf(err, err_size, "BMP holding %s data (a printer format, not read)",
+                 comp == BI_JPEG ? "JPEG" : "PNG");
+        return SGL_IMAGE_UNSUPPORTED;
+    }
+    if (bits == 2 || bits == 64) {
+        snprintf(err, err_size, "BMP of %u bits per pixel (not read)", bits);
+        return SGL_IMAGE_UNSUPPORTED;
+    }
+    int fields = comp == BI_BITFIELDS || comp == BI_ALPHABITFIELDS;
+    if (comp > BI_ALPHABITFIELDS || (comp == BI_RLE8 && bits != 8) ||
+        (comp == BI_RLE4 && bits != 4) || (fields && bits != 16 && bits != 32) ||
+        (bits != 1 && bits != 4 && bits != 8 && bits != 16 && bits != 24 && bits != 32))
+        return bad_image(img, err, err_size, "BMP compression %u with %u bits per pixel",
+                         (unsigned)comp, bits);
+    int rle = comp == BI_RLE8 || comp == BI_RLE4;
+    if (rle && top_down)
+        return bad_image(img, err, err_size, "top-down BMP with run-length data");
+
+    /* Colour masks: in the header from 52 bytes on (alpha from 56), else after a 40-byte one. */
+    size_t pal_start = BMP_FILE_HEADER + hsize;
+    uint32_t mask[4] = {0, 0, 0, 0}; /* red, green, blue, alpha */
+    if (hsize >= 52)
+        for (int i = 0; i < (hsize >= 56 ? 4 : 3); i++)
+            mask[i] = get32(ih + 40 + 4 * i);
+    else if (fields) {
+        size_t n = comp == BI_ALPHABITFIELDS ? 4 : 3;
+        if (size - pal_start < 4 * n)
+            return bad_image(img, err, err_size, "BMP data ends in its colour masks");
+        for (size_t i = 0; i < n; i++)
+            mask[i] = get32(d + pal_start + 4 * i);
+        pal_start += 4 * n;
+    }
+    if (!fields && bits == 16) { /* BI_RGB: x-5-5-5 */
+        mask[0] = 0x7c00;
+        mask[1] = 0x03e0;
+        mask[2] = 0x001f;
+        mask[3] = 0;
+    } else if (!fields && bits == 32) { /* BI_RGB: B, G, R, unused (alpha only when a V3+
+                                          * header's alpha mask says so, as writers do) */
+        mask[0] = 0xff0000;
+        mask[1] = 0xff00;
+        mask[2] = 0xff;
+        if (mask[3] != 0xff000000)
+            mask[3] = 0;
+    }
+    struct bmp_channel ch[4];
+    if (bits == 16 || bits == 32) {
+        for (int i = 0; i < 4; i++)
+            if (bmp_channel(mask[i], bits, &ch[i]))
+                return bad_image(img, err, err_size, "BMP colour mask 0x%08x not one run of bits",
+                                 (unsigned)mask[i]);
+        if ((mask[0] & mask[1]) | (mask[0] & mask[2]) | (mask[1] & mask[2]) |
+            ((mask[0] | mask[1] | mask[2]) & mask[3]))
+            return bad_image(img, err, err_size, "BMP colour masks overlap");
+        if (!(mask[0] | mask[1] | mask[2]))
+            return bad_image(img, err, err_size, "BMP colour masks all zero");
+    }
+
+    if (off > size || off < pal_start)
+        return bad_image(img, err, err_size,
+                         "BMP pixel data offset %u outside the file or inside its headers",
+                         (unsigned)off);
+    /* The palette: biClrUsed entries (0: all 2^bits), fewer when the pixel data starts
+     * sooner, as some writers truncate it that way; 4 bytes each (B, G, R, unused), 3 in the
+     * OS/2 core format. Only paletted images use it. */
+    unsigned char pal[256 * 4];
+    unsigned ncolors = 0;
+    if (bits <= 8) {
+        size_t esz = core ? 3 : 4, room = (off - pal_start) / esz;
+        ncolors = used && used < (1u << bits) ? used : 1u << bits;
+        if (ncolors > room)
+            ncolors = (unsigned)room;
+        if (ncolors == 0)
+            return bad_image(img, err, err_size, "BMP of %u bits per pixel without a palette",
+                             bits);
+        for (unsigned i = 0; i < ncolors; i++) {
+            const unsigned char *e = d + pal_start + esz * i;
+            pal[4 * i] = e[2];
+            pal[4 * i + 1] = e[1];
+            pal[4 * i + 2] = e[0];
+            pal[4 * i + 3] = 255;
+        }
+    }
+
+    unsigned uw = (unsigned)w, uh = (unsigned)h;
+    if (rle) {
+        /* Pixels the data skips (deltas, early ends of row or bitmap) stay transparent black,
+         * as zeroed memory: a few bytes of run-length data may stand for 16384 x 16384 pixels,
+         * and calloc's fresh pages cost nothing until the runs touch them. */
+        img->rgba = calloc((size_t)uw * uh, 4);
+        if (!img->rgba) {
+            snprintf(err, err_size, "out of memory for a %ux%u BMP", uw, uh);
+            return SGL_IMAGE_BAD;
+        }
+        img->width = (int)uw;
+        img->height = (int)uh;
+        return bmp_rle(d, size, off, comp == BI_RLE4, pal, ncolors, img, err, err_size);
+    }
+    size_t stride = ((size_t)uw * bits + 31) / 32 * 4; /* rows padded to 4 bytes */
+    if (size - off < stride * uh)
+        return bad_image(img, err, err_size, "BMP pixel data ends early (%zu of %zu bytes)",
+                         (size_t)(size - off), stride * uh);
+    int rc = alloc_image(img, uw, uh, "BMP", err, err_size);
+    if (rc)
+        return rc;
+    for (unsigned r = 0; r < uh; r++) {
+        const unsigned char *s = d + off + stride * r;
+        unsigned char *o = img->rgba + (size_t)(top_down ? r : uh - 1 - r) * uw * 4;
+        for (unsigned x = 0; x < uw; x++, o += 4) {
+            if (bits <= 8) {
+                unsigned idx = bits == 8   ? s[x]
+                               : bits == 4 ? s[x / 2] >> (x & 1 ? 0 : 4) & 15
+                                           : s[x / 8] >> (7 - x % 8) & 1;
+                if (idx >= ncolors)
+                    return bad_image(img, err, err_size,
+                                     "BMP palette index %u beyond its %u colours", idx, ncolors);
+                memcpy(o, pal + 4 * idx, 4);
+            } else if (bits == 24) {
+                o[0] = s[3 * x + 2];
+                o[1] = s[3 * x + 1];
+                o[2] = s[3 * x];
+                o[3] = 255;
+            } else {
+                uint32_t px = bits == 16 ? get16(s + 2 * x) : get32(s + 4 * x);
+                for (int c = 0; c < 4; c++)
+                    o[c] = bmp_value(&ch[c], px, c == 3 ? 255 : 0);
+            }
+        }
+    }
+    return 0;
+}
+
+/* Picks the decoder by signature, TGA last since it has none. named_tga (the file name ends
+ * in .tga) only sharpens the message for a file whose header fails the TGA check. */
+static int decode(const unsigned char *data, size_t size, int named_tga, struct sgl_image *img,
+                  char *err, size_t err_size)
 {
     static const unsigned char png_sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     img->width = img->height = 0;
@@ -167,8 +757,30 @@ int sgl_image_decode(const unsigned char *data, size_t size, struct sgl_image *i
         return decode_png(data, size, img, err, err_size);
     if (size >= 3 && data[0] == 0xff && data[1] == 0xd8 && data[2] == 0xff)
         return decode_jpeg(data, size, img, err, err_size);
-    snprintf(err, err_size, "not a PNG or JPEG image (the only formats read)");
+    if (size >= 2 && data[0] == 'B' && data[1] == 'M')
+        return decode_bmp(data, size, img, err, err_size);
+    if (size >= TGA_HEADER) {
+        struct tga_header h;
+        tga_read_header(data, &h);
+        const char *fault = tga_header_fault(&h);
+        if (!fault)
+            return decode_tga(data, size, &h, img, err, err_size);
+        if (named_tga) {
+            snprintf(err, err_size, "named .tga, but the header is not TGA's (%s)", fault);
+            return SGL_IMAGE_UNSUPPORTED;
+        }
+    } else if (named_tga) {
+        snprintf(err, err_size, "named .tga, but shorter than a TGA header (%zu bytes)", size);
+        return SGL_IMAGE_UNSUPPORTED;
+    }
+    snprintf(err, err_size, "not a PNG, JPEG, TGA or BMP image (the only formats read)");
     return SGL_IMAGE_UNSUPPORTED;
+}
+
+int sgl_image_decode(const unsigned char *data, size_t size, struct sgl_image *img, char *err,
+                     size_t err_size)
+{
+    return decode(data, size, 0, img, err, err_size);
 }
 
 int sgl_image_load(const char *path, struct sgl_image *img, char *err, size_t err_size)
@@ -208,7 +820,12 @@ int sgl_image_load(const char *path, struct sgl_image *img, char *err, size_t er
         free(data);
         return SGL_IMAGE_BAD;
     }
-    int rc = sgl_image_decode(data, size, img, err, err_size);
+    size_t len = strlen(path);
+    int named_tga = len >= 4 && path[len - 4] == '.' &&
+                    tolower((unsigned char)path[len - 3]) == 't' &&
+                    tolower((unsigned char)path[len - 2]) == 'g' &&
+                    tolower((unsigned char)path[len - 1]) == 'a';
+    int rc = decode(data, size, named_tga, img, err, err_size);
     free(data);
     return rc;
 }

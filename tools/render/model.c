@@ -581,12 +581,17 @@ static int file_camera(const struct model *m, const struct model_view *v, int w,
     xform(world, look, 0, dir);
     xform(world, up, 0, wup);
     double aspect = (double)w / h;
-    /* assimp's mHorizontalFOV is the half angle, in radians, across the width. */
-    double hfov = c->mHorizontalFOV > 0 && c->mHorizontalFOV < PI / 2 ? c->mHorizontalFOV
-                                                                        : 0.4;
-    double fovy = 2 * atan(tan(hfov) / aspect) * 180 / PI;
-    if (gltf && c->mAspect > 0)
-        fovy = c->mHorizontalFOV / c->mAspect * 180 / PI;
+    /* assimp 5.2's importers store the full horizontal angle in mHorizontalFOV (Collada, FBX;
+     * its header's "angle between the center line and the border" is out of date, assimp
+     * issue #2256), for the camera's own aspect ratio mAspect when it has one. The vertical
+     * angle is what carries over to an image of another shape. glTF 2 stores yfov * aspect
+     * (see above), or yfov alone when the file gives no aspect ratio. */
+    double hfov = c->mHorizontalFOV > 0 && c->mHorizontalFOV < PI ? c->mHorizontalFOV : PI / 4;
+    double fovy;
+    if (gltf)
+        fovy = (c->mAspect > 0 ? hfov / c->mAspect : hfov) * 180 / PI;
+    else
+        fovy = 2 * atan(tan(hfov / 2) / (c->mAspect > 0 ? c->mAspect : aspect)) * 180 / PI;
     if (!(fovy >= 1 && fovy <= 170)) /* a degenerate or absurd camera: a normal lens */
         fovy = 40;
     double znear = c->mClipPlaneNear > 0 ? c->mClipPlaneNear : m->radius * 0.01;
