@@ -3,14 +3,15 @@
 # view_pngcmp.c); the same on softgl-glut's headless backend (view_headless.sh); and its
 # failures: missing file, bad options, no display (view_errors.sh). Label "view"; the window
 # test is skipped (77) without Xvfb, xdotool or xauth, the model tests without assimp-testmodels.
-if(NOT TARGET softgl-view OR NOT TARGET softgl-render)
+if(NOT TARGET softgl-view OR NOT TARGET softgl-render OR NOT TARGET image_png_io)
   return()
 endif()
-find_package(PNG REQUIRED)
 set(VIEW_MODELS_DIR /usr/share/assimp/models CACHE PATH "assimp-testmodels' model directory")
 
+# PNG reading and writing: the image tests' png_io (tests/image)
 add_executable(view_pngcmp view_pngcmp.c)
-target_link_libraries(view_pngcmp PRIVATE PNG::PNG)
+target_include_directories(view_pngcmp PRIVATE ${PROJECT_SOURCE_DIR}/tests/image)
+target_link_libraries(view_pngcmp PRIVATE image_png_io)
 
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(xclose "") # tests/glut_backend's WM_DELETE_WINDOW sender, when built

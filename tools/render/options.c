@@ -18,13 +18,10 @@ void render_usage(FILE *f, const char *prog)
         "  --size WxH            image size in pixels, 1..%d per side (model default 800x600;\n"
         "                        the showcase has a fixed layout of 200-pixel panels)\n"
         "  --shading MODE        wire | hidden-line | flat | smooth | phong (default smooth;\n"
-        "                        phong is per-pixel, GL_WIN_phong_shading)\n"
-        "  --projection P        perspective | ortho (default perspective)\n"
-        "  --view AZ,EL          camera azimuth and elevation around the model, degrees\n"
-        "  --fov DEG             vertical field of view, 1..179 degrees (default 40)\n"
-        "  --light X,Y,Z[,W]     a light in eye space, W 0 directional, 1 positional (default);\n"
-        "                        repeat up to %d times; replaces the default three-point lights\n"
-        "  --background COLOR    clear colour: R,G,B[,A] in 0..1 or #RRGGBB\n"
+        "                        phong is per-pixel, GL_WIN_phong_shading)\n",
+        prog, RENDER_MAX_SIZE);
+    render_usage_view_options(f);
+    fprintf(f,
         "  --no-texture          ignore the model's textures\n"
         "  --shadows             shadows from the key light (the first light switched on) on the\n"
         "                        model and on a floor under it, through a depth-texture shadow map\n"
@@ -43,8 +40,19 @@ void render_usage(FILE *f, const char *prog)
         "  -h, --help            this text\n"
         "\n"
         "Exit status: 0 on success, 1 on bad input (the message names the file and why),\n"
-        "2 on a usage error. No partial output file is left behind.\n",
-        prog, RENDER_MAX_SIZE, RENDER_MAX_LIGHTS);
+        "2 on a usage error. No partial output file is left behind.\n");
+}
+
+void render_usage_view_options(FILE *f)
+{
+    fprintf(f,
+        "  --projection P        perspective | ortho (default perspective)\n"
+        "  --view AZ,EL          camera azimuth and elevation around the model, degrees\n"
+        "  --fov DEG             vertical field of view, 1..179 degrees (default 40)\n"
+        "  --light X,Y,Z[,W]     a light in eye space, W 0 directional, 1 positional (default);\n"
+        "                        repeat up to %d times; replaces the default three-point lights\n"
+        "  --background COLOR    clear colour: R,G,B[,A] in 0..1 or #RRGGBB\n",
+        RENDER_MAX_LIGHTS);
 }
 
 /* Parses a list of n_min..n_max floats separated by commas; returns the count, or -1. */

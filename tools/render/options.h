@@ -39,6 +39,8 @@ struct render_opts {
  * a usage error to stderr (exit 2). */
 int render_parse_options(struct render_opts *o, int argc, char **argv);
 void render_usage(FILE *f, const char *prog);
+/* The help lines of the view options softgl-view shares: --projection to --background. */
+void render_usage_view_options(FILE *f);
 /* Whether option name (e.g. "--view", without "=value") takes a value. */
 int render_option_takes_value(const char *name);
 

@@ -73,13 +73,10 @@ static void usage(FILE *f, const char *prog)
         "image with the same options.\n"
         "\n"
         "  --size WxH            window size in pixels, 1..%d per side (default %dx%d)\n"
-        "  --shading MODE        wire | hidden-line | flat | smooth | phong (default smooth)\n"
-        "  --projection P        perspective | ortho (default perspective)\n"
-        "  --view AZ,EL          camera azimuth and elevation around the model, degrees\n"
-        "  --fov DEG             vertical field of view, 1..179 degrees (default 40)\n"
-        "  --light X,Y,Z[,W]     a light in eye space, W 0 directional, 1 positional (default);\n"
-        "                        repeat up to %d times; replaces the default three-point lights\n"
-        "  --background COLOR    clear colour: R,G,B[,A] in 0..1 or #RRGGBB\n"
+        "  --shading MODE        wire | hidden-line | flat | smooth | phong (default smooth)\n",
+        prog, RENDER_MAX_SIZE, DEFAULT_WIDTH, DEFAULT_HEIGHT);
+    render_usage_view_options(f);
+    fprintf(f,
         "  --no-texture          start with textures off\n"
         "  --shadows             start with shadows on\n"
         "  --cull                start with back faces culled\n"
@@ -93,8 +90,7 @@ static void usage(FILE *f, const char *prog)
         "the current directory and prints the name; ? prints the keys; q or Esc quits.\n"
         "\n"
         "Exit status: 0 after q, Esc or closing the window; 1 when the model, a texture or the\n"
-        "display cannot be opened (one line says which and why); 2 on a usage error.\n",
-        prog, RENDER_MAX_SIZE, DEFAULT_WIDTH, DEFAULT_HEIGHT, RENDER_MAX_LIGHTS);
+        "display cannot be opened (one line says which and why); 2 on a usage error.\n");
 }
 
 static int in_list(const char *name, const char *const *list, size_t n)
