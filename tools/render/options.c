@@ -127,7 +127,9 @@ int render_option_takes_value(const char *name)
 
 int render_parse_options(struct render_opts *o, int argc, char **argv)
 {
-    const char *prog = argc > 0 ? argv[0] : "softgl-render";
+    /* messages name the program without its directory, as the model and output ones do */
+    const char *prog = argc > 0 ? argv[0] : "softgl-render", *slash = strrchr(prog, '/');
+    prog = slash ? slash + 1 : prog;
     memset(o, 0, sizeof *o);
     o->shading = RENDER_SMOOTH;
     o->projection = RENDER_PERSPECTIVE;
