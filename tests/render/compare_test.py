@@ -77,7 +77,7 @@ def main():
                 return 1
     failed = 0
     for ref, cand in zip(images["mesa"], images["softgl"]):
-        name = os.path.basename(cand)[len("softgl"):-4] or "image"
+        name = os.path.basename(cand)[len("softgl"):-4]  # "", "_003", "_diffuse"...
         r = subprocess.run([imgcmp, "--name", case + name, "--out", os.path.join(work, "diff" + name),
                             ref, cand], capture_output=True, text=True, timeout=TIMEOUT)
         print(r.stdout.strip() or r.stderr.strip())
