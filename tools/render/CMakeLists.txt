@@ -61,5 +61,7 @@ else()
   message(WARNING "assimp not found: softgl-render is built without model files (Debian: libassimp-dev)")
 endif()
 
+# Installed under any prefix, the tool finds the libsoftgl installed beside it.
+set_target_properties(softgl-render PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS softgl-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/softgl-render.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

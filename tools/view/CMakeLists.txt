@@ -34,5 +34,7 @@ if(JPEG_FOUND)
   target_link_libraries(softgl-view PRIVATE JPEG::JPEG)
 endif()
 set_target_properties(softgl-view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Installed under any prefix, the viewer finds the libraries installed beside it.
+set_target_properties(softgl-view PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS softgl-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/softgl-view.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
