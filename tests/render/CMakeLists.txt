@@ -80,7 +80,8 @@ endif()
 
 # The command line: turntable splits, --passes, --shadows, usage and output errors, -v, and the
 # man page covering every option of --help.
-foreach(case turntable_split passes shadows usage_errors bad_output verbose help_and_man)
+foreach(case turntable_split passes shadows usage_errors bad_output verbose help_and_man
+             progress)
   add_test(NAME render.cli.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
                    $<TARGET_FILE:softgl-render> ${ASSIMP_MODELS_DIR}

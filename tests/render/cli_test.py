@@ -13,8 +13,11 @@
   bad_output       an output file that cannot be written exits 1 naming it, leaving nothing
   verbose          -v reports triangles and times on stderr
   help_and_man     --help exits 0; every option it lists is documented in the man page
+  progress         --frames on a terminal (a pty) draws a progress bar ending at N/N; with
+                   stderr not a terminal, no bar
 Exit 0 pass, 1 fail, 77 skip (assimp-testmodels missing)."""
 import os
+import pty
 import re
 import subprocess
 import sys
@@ -206,6 +209,36 @@ def case_help_and_man(render, man, tmp):
     print(f"--help lists {len(opts)} options: {' '.join(opts)}")
     if len(opts) < 20 or missing:
         return f"options missing from {man}: {missing}"
+    return None
+
+
+def case_progress(render, model, tmp):
+    args = [render, model, "--size", "48x36", "--frames", "5", "-o", os.path.join(tmp, "p.png")]
+    # On a terminal: the bar is redrawn in place (carriage returns) and ends at 5/5.
+    pid, fd = pty.fork()
+    if pid == 0:
+        os.execv(render, args)
+    out = b""
+    while True:
+        try:
+            chunk = os.read(fd, 4096)
+        except OSError:  # EIO: the child closed the terminal
+            break
+        if not chunk:
+            break
+        out += chunk
+    _, status = os.waitpid(pid, 0)
+    text = out.decode(errors="replace")
+    if os.waitstatus_to_exitcode(status) != 0:
+        return f"exit {status} on a terminal: {text!r}"
+    bars = re.findall(r"\[[= ]{40}\] (\d)/5", text)
+    print(f"terminal: {len(bars)} bar states, last {bars[-1] if bars else '-'}/5")
+    if bars != ["1", "2", "3", "4", "5"] or "\r" not in text:
+        return f"expected the bar at 1/5 .. 5/5, redrawn with carriage returns: {text!r}"
+    # Not a terminal: nothing on stderr.
+    rc, _, err = run(*args)
+    if rc or err:
+        return f"without a terminal: exit {rc}, stderr {err!r}"
     return None
 
 

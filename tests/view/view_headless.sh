@@ -34,5 +34,13 @@ check "screenshot 2 = frame 2, status line included" "$cmp" same softgl-view-002
 check "frame 0 = softgl-render" "$cmp" same frame0.png ref_smooth.png $strip
 check "frame 1 = softgl-render --shading hidden-line" "$cmp" same frame1.png ref_hidden-line.png $strip
 check "the status line changes with h" "$cmp" strip frame0.png frame1.png $strip
+# A window too narrow for the whole status line (320 pixels: 40 glyphs) gets its short form,
+# whose band ends well before the right edge: there the bottom rows are softgl-render's image.
+"$render" "$model" --size 320x240 -o ref_narrow.png || fail "softgl-render --size 320x240 failed"
+SOFTGL_GLUT_OUTPUT=narrow%d.png SOFTGL_GLUT_FRAMES=1 "$view" --size 320x240 "$model" \
+    >narrow.out 2>narrow.err || fail "narrow window: $(cat narrow.err)"
+check "narrow window: the short status line ends before the right edge" \
+    "$cmp" corner narrow0.png ref_narrow.png $strip 64
+check "narrow window: the status line is drawn" "$cmp" strip narrow0.png ref_narrow.png $strip
 [ $fails = 0 ] && echo "view headless: all checks passed"
 [ $fails = 0 ]

@@ -7,6 +7,8 @@
  *                                       there: differing pixels red, others grey.
  *   view_pngcmp differ A B ROWS         exit 0 if they differ somewhere outside the bottom ROWS
  *   view_pngcmp strip  A B ROWS         exit 0 if their bottom ROWS rows differ somewhere
+ *   view_pngcmp corner A B ROWS COLS    exit 0 if the bottom ROWS rows are identical in the
+ *                                       rightmost COLS columns (the status band ends before)
  *   view_pngcmp info   A                prints "WIDTHxHEIGHT"
  * Either way one line says what was found; exit 2 on a usage or file error. */
 #include "png_io.h" /* tests/image: 8-bit RGBA PNG reading and writing */
@@ -15,13 +17,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-static long count_diff(const struct img *a, const struct img *b, int y0, int y1, int *fx,
-                       int *fy, int *maxd, struct img *diff)
+static long count_diff(const struct img *a, const struct img *b, int x0, int y0, int y1,
+                       int *fx, int *fy, int *maxd, struct img *diff)
 {
     long n = 0;
     *maxd = 0;
     for (int y = y0; y < y1; y++)
-        for (int x = 0; x < a->width; x++) {
+        for (int x = x0; x < a->width; x++) {
             size_t i = ((size_t)y * (size_t)a->width + (size_t)x) * 4;
             int d = 0;
             for (size_t c = 0; c < 4; c++) {
@@ -54,9 +56,11 @@ int main(int argc, char **argv)
     }
     const char *mode = argc > 1 ? argv[1] : "";
     int same = !strcmp(mode, "same"), differ = !strcmp(mode, "differ"),
-        strip = !strcmp(mode, "strip");
-    if (!(same || differ || strip) || argc < 5 || argc > (same ? 6 : 5)) {
-        fprintf(stderr, "usage: %s same|differ|strip A B ROWS [DIFF] | info A\n", argv[0]);
+        corner = !strcmp(mode, "corner"), strip = corner || !strcmp(mode, "strip");
+    if (!(same || differ || strip) || argc < 5 || argc > (same || corner ? 6 : 5) ||
+        (corner && argc != 6)) {
+        fprintf(stderr, "usage: %s same|differ|strip A B ROWS [DIFF] | corner A B ROWS COLS | "
+                "info A\n", argv[0]);
         return 2;
     }
     char *end;
@@ -91,15 +95,24 @@ int main(int argc, char **argv)
         }
         memset(diff.rgba, 0, (size_t)a.width * (size_t)a.height * 4);
     }
+    int x0 = 0;
+    if (corner) {
+        long cols = strtol(argv[5], &end, 10);
+        if (*end || cols < 0 || cols > a.width) {
+            fprintf(stderr, "%s: COLS: expected 0..%d, not '%s'\n", argv[0], a.width, argv[5]);
+            goto done;
+        }
+        x0 = a.width - (int)cols;
+    }
     int fx = 0, fy = 0, maxd = 0;
-    long n = count_diff(&a, &b, y0, y1, &fx, &fy, &maxd, diff.rgba ? &diff : NULL);
+    long n = count_diff(&a, &b, x0, y0, y1, &fx, &fy, &maxd, diff.rgba ? &diff : NULL);
     const char *where = strip ? "in the bottom" : "outside the bottom";
     if (n == 0)
         printf("identical %s %ld rows\n", where, rows);
     else
         printf("%ld pixels differ %s %ld rows, the first at x %d y %d (from the top), channels by "
                "up to %d\n", n, where, rows, fx, fy, maxd);
-    rc = same ? n != 0 : n == 0;
+    rc = same || corner ? n != 0 : n == 0;
     if (diff.rgba && n && img_write_png(argv[5], &diff))
         rc = 2;
 done:

@@ -193,15 +193,22 @@ static int lights_on(int *total)
 }
 
 /* The status line's text, e.g. "smooth | perspective | lights 3/3 | shadows off | texture on
- * | 12.4 ms"; culling is named only when it is on. */
-static void status_text(char *buf, size_t size)
+ * | 12.4 ms"; culling is named only when it is on. A window too narrow for it (8x13 glyphs:
+ * about 560 pixels) gets the short form "smooth persp L3/3 S- T+ 12.4ms". */
+static void status_text(char *buf, size_t size, int width)
 {
     const struct model_view *v = &app.view;
     int total, on = lights_on(&total);
+    int ortho = v->projection == RENDER_ORTHO;
     snprintf(buf, size, "%s | %s | lights %d/%d | shadows %s | texture %s%s | %.1f ms",
-             shading_names[v->shading], v->projection == RENDER_ORTHO ? "ortho" : "perspective",
-             on, total, v->shadows ? "on" : "off", v->texture ? "on" : "off",
-             v->cull ? " | cull" : "", app.frame_ms);
+             shading_names[v->shading], ortho ? "ortho" : "perspective", on, total,
+             v->shadows ? "on" : "off", v->texture ? "on" : "off", v->cull ? " | cull" : "",
+             app.frame_ms);
+    if (glutBitmapLength(GLUT_BITMAP_8_BY_13, (const unsigned char *)buf) + 2 * STATUS_PAD <= width)
+        return;
+    snprintf(buf, size, "%s %s L%d/%d S%c T%c%s %.1fms", shading_names[v->shading],
+             ortho ? "ortho" : "persp", on, total, v->shadows ? '+' : '-', v->texture ? '+' : '-',
+             v->cull ? " C+" : "", app.frame_ms);
 }
 
 /* Draws text at the bottom left over a translucent dark band, in window coordinates (an
@@ -286,7 +293,7 @@ static void display(void)
     model_draw(app.model, &app.view, w, h);
     app.frame_ms = now_ms() - t0;
     char text[160];
-    status_text(text, sizeof text);
+    status_text(text, sizeof text, w);
     draw_status(text, w, h);
     /* Presses that came faster than frames each still get their file. */
     for (; app.screenshots > 0; app.screenshots--)
