@@ -66,29 +66,10 @@ void sgl_accum_clear(sgl_context *ctx, const int r[4])
     }
 }
 
-/* The scissor box within the framebuffer, as glClear uses (x0, y0, x1, y1 exclusive). */
-static bool accum_rect(const sgl_context *ctx, int r[4])
-{
-    int64_t x0 = 0, y0 = 0, x1 = ctx->fb.width, y1 = ctx->fb.height;
-    if (ctx->scissor_test) {
-        int64_t sx1 = (int64_t)ctx->scissor[0] + ctx->scissor[2];
-        int64_t sy1 = (int64_t)ctx->scissor[1] + ctx->scissor[3];
-        if (ctx->scissor[0] > x0) x0 = ctx->scissor[0];
-        if (ctx->scissor[1] > y0) y0 = ctx->scissor[1];
-        if (sx1 < x1) x1 = sx1;
-        if (sy1 < y1) y1 = sy1;
-    }
-    r[0] = (int)x0;
-    r[1] = (int)y0;
-    r[2] = (int)x1;
-    r[3] = (int)y1;
-    return x0 < x1 && y0 < y1;
-}
-
 void sgl_accum(sgl_context *ctx, GLenum op, float value)
 {
     int r[4];
-    if (!ctx->fb.accum || !ctx->fb.color || !accum_rect(ctx, r))
+    if (!ctx->fb.accum || !ctx->fb.color || !sgl_fb_scissor_rect(ctx, r))
         return;
     /* One row at a time through a small buffer: spans of up to 256 pixels. */
     float rgba[256 * 4];

@@ -84,8 +84,7 @@ uint32_t sgl_fb_depth_from_float(const sgl_context *ctx, double z)
     return (uint32_t)lrintf(zf * (float)ctx->fb.depth_max);
 }
 
-/* The rectangle glClear touches: the whole buffer, or its intersection with the scissor box. */
-static bool clear_rect(const sgl_context *ctx, int r[4])
+bool sgl_fb_scissor_rect(const sgl_context *ctx, int r[4])
 {
     int64_t x0 = 0, y0 = 0, x1 = ctx->fb.width, y1 = ctx->fb.height;
     if (ctx->scissor_test) {
@@ -98,8 +97,8 @@ static bool clear_rect(const sgl_context *ctx, int r[4])
     }
     r[0] = (int)x0;
     r[1] = (int)y0;
-    r[2] = (int)x1;
-    r[3] = (int)y1;
+    r[2] = (int)(x1 > x0 ? x1 : x0);
+    r[3] = (int)(y1 > y0 ? y1 : y0);
     return x0 < x1 && y0 < y1;
 }
 
@@ -107,6 +106,23 @@ static uint8_t unorm8(float c)
 {
     c = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
     return (uint8_t)lrintf(c * 255.0f);
+}
+
+/* The byte offsets of R, G, B and A in a pixel of a byte-per-channel format (-1: not
+ * stored); NULL for OSMESA_RGB_565. */
+static const int8_t *byte_order(GLenum format)
+{
+    static const int8_t order[][4] = {
+        {0, 1, 2, 3}, {2, 1, 0, 3}, {1, 2, 3, 0}, {0, 1, 2, -1}, {2, 1, 0, -1},
+    };
+    switch (format) {
+    case OSMESA_RGBA: return order[0];
+    case OSMESA_BGRA: return order[1];
+    case OSMESA_ARGB: return order[2];
+    case OSMESA_RGB: return order[3];
+    case OSMESA_BGR: return order[4];
+    default: return NULL;
+    }
 }
 
 static void clear_color(sgl_context *ctx, const int r[4])
@@ -120,24 +136,12 @@ static void clear_color(sgl_context *ctx, const int r[4])
     /* The pixel as stored, and which of its bytes the colour mask lets through. */
     uint8_t px[4] = {0}, pm[4] = {0};
     int bpp = fb->bytes_per_pixel;
-    static const int8_t order[][4] = {
-        /* byte offsets of R, G, B, A per format (-1: not stored) */
-        {0, 1, 2, 3}, {2, 1, 0, 3}, {1, 2, 3, 0}, {0, 1, 2, -1}, {2, 1, 0, -1},
-    };
-    int f;
-    switch (fb->format) {
-    case OSMESA_RGBA: f = 0; break;
-    case OSMESA_BGRA: f = 1; break;
-    case OSMESA_ARGB: f = 2; break;
-    case OSMESA_RGB: f = 3; break;
-    case OSMESA_BGR: f = 4; break;
-    default: f = -1; break;
-    }
-    if (f >= 0) {
+    const int8_t *order = byte_order(fb->format);
+    if (order) {
         for (int c = 0; c < 4; c++)
-            if (order[f][c] >= 0) {
-                px[order[f][c]] = v[c];
-                pm[order[f][c]] = m[c];
+            if (order[c] >= 0) {
+                px[order[c]] = v[c];
+                pm[order[c]] = m[c];
             }
     } else { /* OSMESA_RGB_565 */
         float r5 = cc[0] > 0.0f ? (cc[0] < 1.0f ? cc[0] : 1.0f) : 0.0f;
@@ -209,7 +213,7 @@ static void clear_stencil(sgl_context *ctx, const int r[4])
 void sgl_fb_clear(sgl_context *ctx, GLbitfield mask)
 {
     int r[4];
-    if (!clear_rect(ctx, r))
+    if (!sgl_fb_scissor_rect(ctx, r))
         return;
     if ((mask & GL_COLOR_BUFFER_BIT) && ctx->fb.color)
         clear_color(ctx, r);
@@ -242,13 +246,12 @@ static fb_color fetch_color(const sgl_framebuffer *fb, int x, int y)
 {
     const uint8_t *p = fb_pixel(fb, x, y);
     fb_color s = {{0, 0, 0, 255}, {255, 255, 255, 255}};
-    switch (fb->format) {
-    case OSMESA_RGBA: s.v[0] = p[0]; s.v[1] = p[1]; s.v[2] = p[2]; s.v[3] = p[3]; break;
-    case OSMESA_BGRA: s.v[0] = p[2]; s.v[1] = p[1]; s.v[2] = p[0]; s.v[3] = p[3]; break;
-    case OSMESA_ARGB: s.v[0] = p[1]; s.v[1] = p[2]; s.v[2] = p[3]; s.v[3] = p[0]; break;
-    case OSMESA_RGB: s.v[0] = p[0]; s.v[1] = p[1]; s.v[2] = p[2]; break;
-    case OSMESA_BGR: s.v[0] = p[2]; s.v[1] = p[1]; s.v[2] = p[0]; break;
-    default: { /* OSMESA_RGB_565 */
+    const int8_t *order = byte_order(fb->format);
+    if (order) {
+        for (int c = 0; c < 4; c++)
+            if (order[c] >= 0)
+                s.v[c] = p[order[c]];
+    } else { /* OSMESA_RGB_565 */
         uint16_t w;
         memcpy(&w, p, 2);
         s.v[0] = w >> 11;
@@ -259,8 +262,6 @@ static fb_color fetch_color(const sgl_framebuffer *fb, int x, int y)
         s.max[2] = 31;
         s.v[3] = 1;
         s.max[3] = 1;
-        break;
-    }
     }
     return s;
 }
@@ -372,26 +373,14 @@ void sgl_fb_write_rgba(sgl_context *ctx, int x, int y, int n, const float *rgba)
 {
     sgl_framebuffer *fb = &ctx->fb;
     const bool *cm = ctx->color_mask;
-    static const int8_t order[][4] = {
-        /* byte offsets of R, G, B, A per format (-1: not stored), as in clear_color */
-        {0, 1, 2, 3}, {2, 1, 0, 3}, {1, 2, 3, 0}, {0, 1, 2, -1}, {2, 1, 0, -1},
-    };
-    int f;
-    switch (fb->format) {
-    case OSMESA_RGBA: f = 0; break;
-    case OSMESA_BGRA: f = 1; break;
-    case OSMESA_ARGB: f = 2; break;
-    case OSMESA_RGB: f = 3; break;
-    case OSMESA_BGR: f = 4; break;
-    default: f = -1; break;
-    }
+    const int8_t *order = byte_order(fb->format);
     for (int i = 0; i < n; i++) {
         uint8_t *p = (uint8_t *)fb_pixel(fb, x + i, y);
         const float *c = rgba + 4 * i;
-        if (f >= 0) {
+        if (order) {
             for (int k = 0; k < 4; k++)
-                if (cm[k] && order[f][k] >= 0)
-                    p[order[f][k]] = unorm8(c[k]);
+                if (cm[k] && order[k] >= 0)
+                    p[order[k]] = unorm8(c[k]);
             continue;
         }
         uint16_t w; /* OSMESA_RGB_565 */

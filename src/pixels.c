@@ -103,19 +103,7 @@ void sgl_pixels_draw(sgl_context *ctx, const sgl_pixel_rect *img)
          * (Mesa agrees). */
         if (!ctx->fb.stencil)
             return;
-        int64_t x0 = 0, y0 = 0, x1 = ctx->fb.width, y1 = ctx->fb.height;
-        if (ctx->scissor_test) {
-            int64_t sx1 = (int64_t)ctx->scissor[0] + ctx->scissor[2];
-            int64_t sy1 = (int64_t)ctx->scissor[1] + ctx->scissor[3];
-            if (ctx->scissor[0] > x0) x0 = ctx->scissor[0];
-            if (ctx->scissor[1] > y0) y0 = ctx->scissor[1];
-            if (sx1 < x1) x1 = sx1;
-            if (sy1 < y1) y1 = sy1;
-        }
-        clip[0] = (int)x0;
-        clip[1] = (int)y0;
-        clip[2] = (int)(x1 > x0 ? x1 : x0);
-        clip[3] = (int)(y1 > y0 ? y1 : y0);
+        sgl_fb_scissor_rect(ctx, clip); /* an empty box maps no pixel below */
     } else {
         if (!sgl_raster_begin(ctx))
             return;

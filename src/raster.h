@@ -36,6 +36,10 @@ void sgl_raster_free(sgl_context *ctx);
  * Returns false on allocation failure, leaving the old binding intact. */
 bool sgl_fb_bind(sgl_context *ctx, void *buffer, GLenum type, int width, int height);
 void sgl_fb_free(sgl_context *ctx);
+/* The framebuffer, or its intersection with the scissor box when the scissor test is on, as
+ * x0, y0, x1, y1 (x1, y1 exclusive, never below x0, y0): what glClear, glAccum and stencil
+ * images touch. Returns false when it is empty. */
+bool sgl_fb_scissor_rect(const sgl_context *ctx, int r[4]);
 /* glClear: mask already validated; honours scissor, colour mask, depth mask, stencil writemask. */
 void sgl_fb_clear(sgl_context *ctx, GLbitfield mask);
 
