@@ -740,40 +740,18 @@ int sgl_tex_get(const sgl_context *ctx, GLenum pname, double *v, bool *is_float)
 
 static void params_save(const sgl_texture_object *o, sgl_tex_params *p)
 {
-    p->min_filter = o->min_filter;
-    p->mag_filter = o->mag_filter;
-    p->wrap_s = o->wrap_s;
-    p->wrap_t = o->wrap_t;
-    p->wrap_r = o->wrap_r;
+#define SGL_TEX_PARAM_SAVE(type, name) p->name = o->name;
+    SGL_TEX_PARAM_FIELDS(SGL_TEX_PARAM_SAVE)
+#undef SGL_TEX_PARAM_SAVE
     memcpy(p->border_color, o->border_color, sizeof p->border_color);
-    p->min_lod = o->min_lod;
-    p->max_lod = o->max_lod;
-    p->base_level = o->base_level;
-    p->max_level = o->max_level;
-    p->priority = o->priority;
-    p->generate_mipmap = o->generate_mipmap;
-    p->compare_mode = o->compare_mode;
-    p->compare_func = o->compare_func;
-    p->depth_mode = o->depth_mode;
 }
 
 static void params_restore(sgl_texture_object *o, const sgl_tex_params *p)
 {
-    o->min_filter = p->min_filter;
-    o->mag_filter = p->mag_filter;
-    o->wrap_s = p->wrap_s;
-    o->wrap_t = p->wrap_t;
-    o->wrap_r = p->wrap_r;
-    memcpy(o->border_color, p->border_color, sizeof p->border_color);
-    o->min_lod = p->min_lod;
-    o->max_lod = p->max_lod;
-    o->base_level = p->base_level;
-    o->max_level = p->max_level;
-    o->priority = p->priority;
-    o->generate_mipmap = p->generate_mipmap;
-    o->compare_mode = p->compare_mode;
-    o->compare_func = p->compare_func;
-    o->depth_mode = p->depth_mode;
+#define SGL_TEX_PARAM_RESTORE(type, name) o->name = p->name;
+    SGL_TEX_PARAM_FIELDS(SGL_TEX_PARAM_RESTORE)
+#undef SGL_TEX_PARAM_RESTORE
+    memcpy(o->border_color, p->border_color, sizeof o->border_color);
     sgl_tex_object_validate(o);
 }
 

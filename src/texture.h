@@ -256,14 +256,19 @@ int sgl_tex_get(const sgl_context *ctx, GLenum pname, double *v, bool *is_float)
  * bound then. Restoring binds the names again as glBindTexture does (a name deleted since is
  * created anew, as in Mesa); false when that ran out of memory (the unit then has the
  * default object; everything else is restored). */
+/* The object's parameters GL_TEXTURE_BIT saves, each named as in sgl_texture_object, so that
+ * one list serves the struct and the copies both ways (texture.c); border_color, an array, is
+ * copied on its own. */
+#define SGL_TEX_PARAM_FIELDS(X)                                                                   \
+    X(GLenum, min_filter) X(GLenum, mag_filter) X(GLenum, wrap_s) X(GLenum, wrap_t)                \
+    X(GLenum, wrap_r) X(float, min_lod) X(float, max_lod) X(int, base_level) X(int, max_level)   \
+    X(float, priority) X(bool, generate_mipmap) X(GLenum, compare_mode) X(GLenum, compare_func)  \
+    X(GLenum, depth_mode)
 typedef struct sgl_tex_params {
-    GLenum min_filter, mag_filter, wrap_s, wrap_t, wrap_r;
+#define SGL_TEX_PARAM_MEMBER(type, name) type name;
+    SGL_TEX_PARAM_FIELDS(SGL_TEX_PARAM_MEMBER)
+#undef SGL_TEX_PARAM_MEMBER
     float border_color[4];
-    float min_lod, max_lod;
-    int base_level, max_level;
-    float priority;
-    bool generate_mipmap;
-    GLenum compare_mode, compare_func, depth_mode;
 } sgl_tex_params;
 typedef struct sgl_tex_attrib {
     struct {
