@@ -26,6 +26,7 @@
  *  - NaN inputs propagate to the sums and the final clamp turns NaN into 0.
  */
 #include "light.h"
+#include "matrix.h" /* sgl_vec3_normalize: the zero vector stays zero (see above) */
 
 #include <assert.h>
 #include <math.h>
@@ -57,17 +58,6 @@ static float dot3(const float a[3], const float b[3])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/* Scale v to unit length; the zero vector stays zero (see the file comment), NaN stays NaN. */
-static void normalize3(float v[3])
-{
-    float len2 = dot3(v, v);
-    if (len2 > 0.0f) {
-        float s = 1.0f / sqrtf(len2);
-        v[0] *= s;
-        v[1] *= s;
-        v[2] *= s;
-    }
-}
 
 static float clamp01(float x)
 {
@@ -98,12 +88,12 @@ void sgl_light_validate(sgl_context *ctx)
         if (d->directional) {
             /* A light at infinity: VPpli is the same unit vector for every vertex. */
             memcpy(d->pos, l->position, sizeof d->pos);
-            normalize3(d->pos);
+            sgl_vec3_normalize(d->pos);
             /* Infinite viewer: VPe = (0,0,1) for every vertex, so h is constant too. */
             d->halfway_inf[0] = d->pos[0];
             d->halfway_inf[1] = d->pos[1];
             d->halfway_inf[2] = d->pos[2] + 1.0f;
-            normalize3(d->halfway_inf);
+            sgl_vec3_normalize(d->halfway_inf);
         } else {
             float inv_w = 1.0f / l->position[3];
             for (int c = 0; c < 3; c++) d->pos[c] = l->position[c] * inv_w;
@@ -111,7 +101,7 @@ void sgl_light_validate(sgl_context *ctx)
         }
 
         memcpy(d->spot_dir, l->spot_direction, sizeof d->spot_dir);
-        normalize3(d->spot_dir);
+        sgl_vec3_normalize(d->spot_dir);
         d->spot = l->spot_cutoff != 180.0f;
         /* cos in double, rounded once to float. A 90 degree cone is exactly the half-space in
          * front of the light, but cos(pi/2) evaluates to 6e-17 (-4e-8 in float math), which
@@ -177,7 +167,7 @@ static inline void shade(const sgl_context *ctx, const sgl_light_setup *s, int f
         to_eye[0] = -v[0];
         to_eye[1] = -v[1];
         to_eye[2] = -v[2];
-        normalize3(to_eye);
+        sgl_vec3_normalize(to_eye);
     }
 
     float c[3], spec[3] = { 0.0f, 0.0f, 0.0f };
@@ -249,7 +239,7 @@ static inline void shade(const sgl_context *ctx, const sgl_light_setup *s, int f
                     h[0] = vp[0] + to_eye[0];
                     h[1] = vp[1] + to_eye[1];
                     h[2] = vp[2] + to_eye[2];
-                    normalize3(h);
+                    sgl_vec3_normalize(h);
                 }
                 float f = shininess == 0.0f && s->mesa_zero_shininess && (d->attenuated || d->spot)
                               ? powf(n_dot_vp, n_dot_vp)

@@ -2,6 +2,7 @@
 #ifndef SGL_MATRIX_H
 #define SGL_MATRIX_H
 
+#include <math.h>
 #include <stdbool.h>
 
 void sgl_mat4_identity(float m[16]);
@@ -15,5 +16,18 @@ bool sgl_mat4_invert(float out[16], const float m[16]);
 /* Inverse transpose of the upper-left 3x3 of m, column-major 3x3; a singular matrix gives zeros. */
 void sgl_mat3_normal_matrix(float out[9], const float m[16]);
 void sgl_mat4_transpose(float out[16], const float m[16]);
+
+/* Scales v to unit length (v * (1 / sqrt(v.v)) in float); the zero vector stays zero and NaN
+ * stays NaN. Inline: per-vertex lighting and per-fragment Phong call it in their loops. */
+static inline void sgl_vec3_normalize(float v[3])
+{
+    float len2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (len2 > 0.0f) {
+        float s = 1.0f / sqrtf(len2);
+        v[0] *= s;
+        v[1] *= s;
+        v[2] *= s;
+    }
+}
 
 #endif

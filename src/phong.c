@@ -15,6 +15,7 @@
 #include "phong.h"
 #include "fragment.h"
 #include "light.h"
+#include "matrix.h"
 
 #include <assert.h>
 #include <math.h>
@@ -35,13 +36,7 @@ void sgl_phong_block(sgl_context *ctx, sgl_frag_block *b)
         float n[3] = {b->attr[SGL_ATTR_NX][p], b->attr[SGL_ATTR_NX + 1][p],
                       b->attr[SGL_ATTR_NX + 2][p]};
         /* A zero normal (opposite normals at two vertices) stays zero, as in light.c. */
-        float len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-        if (len2 > 0.0f) {
-            float inv = 1.0f / sqrtf(len2);
-            n[0] *= inv;
-            n[1] *= inv;
-            n[2] *= inv;
-        }
+        sgl_vec3_normalize(n);
         const float color[4] = {b->attr[SGL_ATTR_R][p], b->attr[SGL_ATTR_G][p],
                                 b->attr[SGL_ATTR_B][p], b->attr[SGL_ATTR_A][p]};
         float c[4], sc[4];

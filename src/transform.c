@@ -5,6 +5,7 @@
 #include "attrib.h"
 #include "context.h"
 #include "light.h"
+#include "matrix.h"
 #include "vertex.h"
 
 #include <math.h>
@@ -77,13 +78,7 @@ static void reflect_vector(const float eye[4], const float n[3], float r[3])
 {
     float inv_w = eye[3] != 0.0f ? 1.0f / eye[3] : 1.0f;
     float u[3] = {eye[0] * inv_w, eye[1] * inv_w, eye[2] * inv_w};
-    float len2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-    if (len2 > 0.0f) {
-        float inv = 1.0f / sqrtf(len2);
-        u[0] *= inv;
-        u[1] *= inv;
-        u[2] *= inv;
-    }
+    sgl_vec3_normalize(u);
     float d = 2.0f * (n[0] * u[0] + n[1] * u[1] + n[2] * u[2]);
     for (int k = 0; k < 3; k++)
         r[k] = u[k] - d * n[k];
