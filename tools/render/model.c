@@ -770,14 +770,10 @@ static void apply_lights(const struct frame *fr, const struct model_view *v, uns
 
 int model_light_count(const struct model *m, const struct model_view *v)
 {
-    if (v->nlights > 0)
-        return v->nlights < RENDER_MAX_LIGHTS ? v->nlights : RENDER_MAX_LIGHTS;
-    int n = 0;
-    for (unsigned i = 0; i < m->scene->mNumLights && n < RENDER_MAX_LIGHTS; i++) {
-        int t = m->scene->mLights[i]->mType;
-        n += t == aiLightSource_DIRECTIONAL || t == aiLightSource_POINT || t == aiLightSource_SPOT;
-    }
-    return n > 0 ? n : 3;
+    struct frame fr; /* the count does not depend on the camera */
+    memcpy(fr.view, identity, sizeof identity);
+    gather_lights(m, v, &fr);
+    return fr.nlights;
 }
 
 /* ---- drawing ---- */
@@ -1230,9 +1226,4 @@ void model_view_from_opts(struct model_view *v, const struct render_opts *o, flo
 unsigned long model_triangles(const struct model *m)
 {
     return m->triangles;
-}
-
-int model_has_camera(const struct model *m)
-{
-    return m->scene->mNumCameras > 0;
 }

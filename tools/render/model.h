@@ -46,7 +46,6 @@ int model_load_textures(struct model *m);
 void model_free(struct model *m);
 
 unsigned long model_triangles(const struct model *m); /* drawn per frame */
-int model_has_camera(const struct model *m);
 int model_light_count(const struct model *m, const struct model_view *v); /* lights in use */
 
 /* The view softgl-render's options describe, for turntable azimuth az (degrees). */
