@@ -29,7 +29,10 @@
 #endif
 
 #define PI 3.14159265358979323846
-#define SHADOW_MAP_MAX 2048  /* shadow map side, pixels; also limited by the framebuffer */
+/* Shadow map side in pixels, at most the framebuffer's shorter side (the depth pass renders
+ * into it). 2048 texels across the bounding sphere is finer than the image's own pixels up to
+ * about 2000-pixel renders; beyond it the copy (16 MiB of depth) only costs time. */
+#define SHADOW_MAP_MAX 2048
 #define SHADOW_UNIT GL_TEXTURE1 /* unit 0 holds the model's textures */
 #define FLOOR_HALF 2.5f      /* the shadow-receiving floor: +-2.5 bounding radii */
 #define FLOOR_STEPS 16       /* its quads per side, so per-vertex lighting follows the lights */
@@ -624,6 +627,9 @@ static void orbit_camera(const struct model *m, const struct model_view *v, int 
     double half = atan(tan(fovy / 2) * (aspect < 1 ? aspect : 1));
     double zoom = v->zoom > 0 ? v->zoom : 1;
     double d = 1.05 * r / sin(half) * zoom; /* 5% margin */
+    /* The depth range spans the sphere with half a radius to spare each side (the floor's
+     * corners with shadows); a camera zoomed into the sphere keeps its near plane at 1% of the
+     * distance, where the far/near ratio of about 100 costs some 7 of the 24 depth bits. */
     double reach = v->shadows ? 1.5 * FLOOR_HALF * r : 1.5 * r;
     double znear = d - reach > 0.01 * d ? d - reach : 0.01 * d, zfar = d + reach;
     glMatrixMode(GL_PROJECTION);
@@ -740,6 +746,8 @@ static void scaled(GLenum light, GLenum pname, const GLfloat c[4], int on)
 static void apply_lights(const struct frame *fr, const struct model_view *v, unsigned terms,
                          int only, int skip)
 {
+    /* A little below GL's default global ambient (0.2), so that the sides no light reaches
+     * stay dark enough to show the form. */
     GLfloat ambient[4] = {0.15f, 0.15f, 0.15f, 1};
     if (!(terms & MODEL_TERM_AMBIENT) || only >= 0)
         ambient[0] = ambient[1] = ambient[2] = 0;
@@ -921,7 +929,9 @@ static void draw_node(const struct draw *d, const struct aiNode *node, int depth
  * quads so that per-vertex lighting can follow positional and spot lights across it. */
 static void draw_floor(const struct model *m, const struct frame *fr, enum pass pass)
 {
-    if (pass == PASS_LIT) { /* a matte grey that emits nothing */
+    /* a light, slightly warm grey with a weak, broad highlight (exponent 16), so positional
+     * and spot lights show where they fall; it emits nothing */
+    if (pass == PASS_LIT) {
         static const GLfloat grey[4] = {0.62f, 0.62f, 0.6f, 1}, black[4] = {0, 0, 0, 1},
                              spec[4] = {0.15f, 0.15f, 0.15f, 1};
         glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, grey);
