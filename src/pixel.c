@@ -408,10 +408,11 @@ static uint32_t value_to_elem(const type_info *t, const sgl_pixel_value *v, bool
     }
 }
 
-/* The value of one format component from a pixel's values (see sgl_pack_span). */
-static sgl_pixel_value component(const sgl_pixel_value *px, int comp)
+/* The value of one format component from a pixel's values (see sgl_pack_span). l_sum: L is
+ * R + G + B (glReadPixels), else L is R (glGetTexImage). */
+static sgl_pixel_value component(const sgl_pixel_value *px, int comp, bool l_sum)
 {
-    if (comp == C_L) {
+    if (comp == C_L && l_sum) {
         /* Spec 4.3.2: L = R + G + B, clamped (Mesa agrees: (0.2, 0.4, 0.6) reads as 1); the
          * float form sums in float as Mesa does. */
         double sum = px[0].d + px[1].d + px[2].d;
@@ -422,8 +423,9 @@ static sgl_pixel_value component(const sgl_pixel_value *px, int comp)
     return comp <= C_A ? px[comp] : px[0];
 }
 
-void sgl_pack_span(const sgl_pixel_store *ps, int width, int row, int col, int n, GLenum format,
-                   GLenum type, const sgl_pixel_value *src, void *pixels)
+/* sgl_pack_span with the choice of the luminance rule (see component()). */
+static void pack_span(const sgl_pixel_store *ps, int width, int row, int col, int n, GLenum format,
+                      GLenum type, const sgl_pixel_value *src, void *pixels, bool l_sum)
 {
     const format_info *f = find_format(format);
     const type_info *t = find_type(type);
@@ -451,7 +453,7 @@ void sgl_pack_span(const sgl_pixel_store *ps, int width, int row, int col, int n
             int shift = t->rev ? 0 : t->bytes * 8;
             for (int k = 0; k < t->npacked; k++) {
                 int bits = t->bits[k];
-                sgl_pixel_value v = component(src, f->comp[k]);
+                sgl_pixel_value v = component(src, f->comp[k], l_sum);
                 uint32_t q = (uint32_t)round_half_up(v.d * (double)((1u << bits) - 1u));
                 if (t->rev) {
                     word |= q << shift;
@@ -465,11 +467,17 @@ void sgl_pack_span(const sgl_pixel_store *ps, int width, int row, int col, int n
             continue;
         }
         for (int k = 0; k < f->n; k++) {
-            sgl_pixel_value v = per == 1 ? src[0] : component(src, f->comp[k]);
+            sgl_pixel_value v = per == 1 ? src[0] : component(src, f->comp[k], l_sum);
             store_elem(d + (size_t)k * (size_t)t->bytes, t->bytes,
                        value_to_elem(t, &v, index, depth), swap);
         }
     }
+}
+
+void sgl_pack_span(const sgl_pixel_store *ps, int width, int row, int col, int n, GLenum format,
+                   GLenum type, const sgl_pixel_value *src, void *pixels)
+{
+    pack_span(ps, width, row, col, n, format, type, src, pixels, true);
 }
 
 static float clamp01(float v)
@@ -488,7 +496,10 @@ void sgl_pack_rgba(const sgl_pixel_store *ps, int width, int height, GLenum form
             const float *s = rgba + ((size_t)y * (size_t)width + (size_t)x0) * 4;
             for (int i = 0; i < n * 4; i++)
                 v[i] = sgl_pixel_value_f(clamp01(s[i]));
-            sgl_pack_span(ps, width, y, x0, n, format, type, v, pixels);
+            /* Spec 6.1.4: GetTexImage takes L from R (table 6.1 gives a luminance texture's
+             * L as R and zero G and B); the sum of ReadPixels (4.3.2) is not applied, so an
+             * RGB or RGBA texture reads back as L = R (Mesa agrees). */
+            pack_span(ps, width, y, x0, n, format, type, v, pixels, false);
         }
 }
 

@@ -72,7 +72,8 @@ static inline sgl_pixel_value sgl_pixel_value_f(float v)
 void sgl_pack_span(const sgl_pixel_store *ps, int width, int row, int col, int n, GLenum format,
                    GLenum type, const sgl_pixel_value *src, void *pixels);
 /* Whole images from floats (glGetTexImage): rgba is width*height*4 floats, clamped to [0,1]
-   here; depth width*height floats in [0,1]. */
+   here; depth width*height floats in [0,1]. Unlike sgl_pack_span, GL_LUMINANCE and
+   GL_LUMINANCE_ALPHA take L from R, not R + G + B (spec 6.1.4). */
 void sgl_pack_rgba(const sgl_pixel_store *ps, int width, int height, GLenum format, GLenum type,
                    const float *rgba, void *pixels);
 void sgl_pack_depth(const sgl_pixel_store *ps, int width, int height, GLenum type,

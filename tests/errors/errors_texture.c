@@ -463,6 +463,93 @@ static void images(void)
     CHECK(lum[0] == 115 && lum[1] == 118 && lum[2] == 127 && lum[3] == 130);
 }
 
+/* glGetTexImage of every base format read back in every format (OpenGL 1.5 section 6.1.4): the
+ * texel becomes R, G, B, A by table 6.1 (L and I go to R; missing colour 0, missing alpha 1),
+ * then the requested format picks from those, L (and LA's L) taken from R. The sum
+ * L = R + G + B is glReadPixels' rule (4.3.2) only: an RGB or RGBA texel (51, 102, 153, 204)
+ * reads back as L = 51, not 255. Depth textures read back only as GL_DEPTH_COMPONENT; colour
+ * formats of a depth texture, and GL_DEPTH_COMPONENT of a colour one, are
+ * GL_INVALID_OPERATION. Mesa agrees with every entry. */
+static void get_tex_image_formats(void)
+{
+    const GLenum tg = GL_TEXTURE_2D;
+    static const GLubyte texel[4] = {51, 102, 153, 204};
+    static const struct {
+        GLenum base;
+        GLubyte rgba[4]; /* the texel as R, G, B, A after table 6.1 */
+    } bases[] = {
+        {GL_ALPHA, {0, 0, 0, 204}},
+        {GL_LUMINANCE, {51, 0, 0, 255}},
+        {GL_LUMINANCE_ALPHA, {51, 0, 0, 204}},
+        {GL_INTENSITY, {51, 0, 0, 255}},
+        {GL_RGB, {51, 102, 153, 255}},
+        {GL_RGBA, {51, 102, 153, 204}},
+    };
+    /* Each read format as indices into R, G, B, A (4 = none). */
+    static const struct {
+        GLenum format;
+        int n, comp[4];
+    } reads[] = {
+        {GL_RED, 1, {0}},          {GL_GREEN, 1, {1}},
+        {GL_BLUE, 1, {2}},         {GL_ALPHA, 1, {3}},
+        {GL_RGB, 3, {0, 1, 2}},    {GL_RGBA, 4, {0, 1, 2, 3}},
+        {GL_BGR, 3, {2, 1, 0}},    {GL_BGRA, 4, {2, 1, 0, 3}},
+        {GL_LUMINANCE, 1, {0}},    {GL_LUMINANCE_ALPHA, 2, {0, 3}},
+    };
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(tg, t);
+    GLfloat zbuf[4];
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    for (size_t b = 0; b < T_COUNT(bases); b++) {
+        CHECK_ERR(GL_NO_ERROR, glTexImage2D(tg, 0, (GLint)bases[b].base, 1, 1, 0, GL_RGBA,
+                                            GL_UNSIGNED_BYTE, texel));
+        for (size_t r = 0; r < T_COUNT(reads); r++) {
+            t_item = (long)(b * 100 + r);
+            GLubyte ub[4] = {7, 7, 7, 7};
+            GLushort us[4] = {7, 7, 7, 7};
+            GLfloat fl[4] = {-7, -7, -7, -7};
+            CHECK_ERR(GL_NO_ERROR,
+                      glGetTexImage(tg, 0, reads[r].format, GL_UNSIGNED_BYTE, ub);
+                      glGetTexImage(tg, 0, reads[r].format, GL_UNSIGNED_SHORT, us);
+                      glGetTexImage(tg, 0, reads[r].format, GL_FLOAT, fl));
+            int ok = 1;
+            for (int k = 0; k < 4; k++) {
+                int want = k < reads[r].n ? bases[b].rgba[reads[r].comp[k]] : 7;
+                ok &= ub[k] == want;
+                ok &= us[k] == (k < reads[r].n ? want * 257 : 7);
+                ok &= k < reads[r].n ? t_close(fl[k], (float)want / 255.0f) : fl[k] == -7.0f;
+            }
+            t_result(__FILE__, __LINE__, ok, "glGetTexImage", "got %d %d %d %d, %d %d %d %d, %g %g %g %g",
+                     ub[0], ub[1], ub[2], ub[3], us[0], us[1], us[2], us[3], (double)fl[0],
+                     (double)fl[1], (double)fl[2], (double)fl[3]);
+        }
+        t_item = (long)b;
+        CHECK_ERR(GL_INVALID_OPERATION, glGetTexImage(tg, 0, GL_DEPTH_COMPONENT, GL_FLOAT, zbuf));
+    }
+    /* A depth texture: 0.25 as GL_DEPTH_COMPONENT only (to float within t_close: neither
+     * implementation keeps the float exactly). */
+    const GLfloat z = 0.25f;
+    CHECK_ERR(GL_NO_ERROR, glTexImage2D(tg, 0, GL_DEPTH_COMPONENT, 1, 1, 0, GL_DEPTH_COMPONENT,
+                                        GL_FLOAT, &z));
+    GLfloat zf = -1.0f;
+    GLushort zs = 0;
+    CHECK_ERR(GL_NO_ERROR, glGetTexImage(tg, 0, GL_DEPTH_COMPONENT, GL_FLOAT, &zf);
+              glGetTexImage(tg, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, &zs));
+    t_item = T_NO_ITEM;
+    CHECK(t_close(zf, 0.25f) && zs == 16384);
+    for (size_t r = 0; r < T_COUNT(reads); r++) {
+        t_item = (long)r;
+        GLubyte ub[4] = {7, 7, 7, 7};
+        CHECK_ERR(GL_INVALID_OPERATION, glGetTexImage(tg, 0, reads[r].format, GL_UNSIGNED_BYTE, ub));
+        CHECK(ub[0] == 7);
+    }
+    t_item = T_NO_ITEM;
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glBindTexture(tg, 0);
+    glDeleteTextures(1, &t);
+}
+
 static void proxies(void)
 {
     CHECK_ERR(GL_NO_ERROR, glTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA8, 64, 32, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL));
@@ -890,6 +977,7 @@ int main(void)
     objects();
     parameters();
     images();
+    get_tex_image_formats();
     proxies();
     copies();
     mipmaps();
