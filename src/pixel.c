@@ -256,6 +256,11 @@ static void unpack_image(const sgl_pixel_store *ps, int width, int height, const
 {
     layout L = get_layout(ps, width, f, t);
     const uint8_t *base = (const uint8_t *)pixels + L.skip_rows * L.row_bytes;
+    /* Swapping reverses the bytes of each element where it lies (a packed pixel is one
+     * element): the addresses, skips, row length and alignment are those of the unswapped
+     * layout (spec 3.6.4). Mesa 22.3.6 departs from this when a skip is set: it swaps a copy
+     * of `height` rows from the image's start and applies the skips inside the copy, reading
+     * past its end (test_pixel.c, swap_bytes_with_skips, has the measurements). */
     bool swap = ps->swap_bytes && t->bytes > 1;
     for (int y = 0; y < height; y++) {
         const uint8_t *row = base + (size_t)y * L.row_bytes;

@@ -373,6 +373,161 @@ static void transfer(void)
     free(ctx);
 }
 
+/* GL_UNPACK_SWAP_BYTES with skips, a row length and the alignment, for every multi-byte type
+ * (OpenGL 1.5 section 3.6.4). The image here is built the slow way from the specification's
+ * rule: with element size s, n elements per group (1 for a packed type: the whole packed
+ * ushort/uint is one element), l = row length (or width) and alignment a, a row is
+ * k = n l elements when s >= a, else k = a / s * ceil(s n l / a); the group (x, y) starts at
+ * element (skip_rows + y) k + (skip_pixels + x) n from the start, and each element is stored
+ * with its bytes reversed (swapping reverses the bytes of each element in place: it changes no
+ * address). Everything outside the groups read holds a filler byte.
+ *
+ * Mesa 22.3.6 differs here, and it is Mesa that is wrong: with swapping on and a skip it
+ * returns other values for the groups beyond the first rows or columns (about half of 3,000
+ * random cases: any multi-byte type but GL_UNSIGNED_INT_8_8_8_8, and its _REV in glDrawPixels),
+ * and different ones from run to run, because it swaps a copy of height rows from the start of the image, skips not
+ * counted, and then applies the skips inside that copy: valgrind reports the reads just past
+ * the end of the copy (a 24-byte block for a 4x3 GL_UNSIGNED_SHORT_4_4_4_4 image with skip
+ * pixels 2). With a row length and no skips, or without swapping, Mesa and softgl agree within
+ * one level in every case. So the expectation is the rule above, not Mesa. */
+static void swap_bytes_with_skips(void)
+{
+    static const struct {
+        GLenum type, format;
+        int bytes;   /* element size s */
+        int packed;  /* components in a packed element, 0 for one element per component */
+        int bits[4]; /* packed: widths, first component in the high bits unless rev */
+        bool rev;
+    } types[] = {
+        {GL_UNSIGNED_SHORT, GL_RGB, 2, 0, {16}, false},
+        {GL_UNSIGNED_SHORT, GL_RGBA, 2, 0, {16}, false},
+        {GL_SHORT, GL_RGB, 2, 0, {15}, false}, /* values kept positive: 15 bits */
+        {GL_UNSIGNED_INT, GL_RGB, 4, 0, {32}, false},
+        {GL_INT, GL_RGBA, 4, 0, {31}, false},
+        {GL_UNSIGNED_SHORT_5_6_5, GL_RGB, 2, 3, {5, 6, 5}, false},
+        {GL_UNSIGNED_SHORT_5_6_5_REV, GL_RGB, 2, 3, {5, 6, 5}, true},
+        {GL_UNSIGNED_SHORT_4_4_4_4, GL_RGBA, 2, 4, {4, 4, 4, 4}, false},
+        {GL_UNSIGNED_SHORT_4_4_4_4_REV, GL_RGBA, 2, 4, {4, 4, 4, 4}, true},
+        {GL_UNSIGNED_SHORT_5_5_5_1, GL_RGBA, 2, 4, {5, 5, 5, 1}, false},
+        {GL_UNSIGNED_SHORT_1_5_5_5_REV, GL_RGBA, 2, 4, {5, 5, 5, 1}, true},
+        {GL_UNSIGNED_INT_8_8_8_8, GL_RGBA, 4, 4, {8, 8, 8, 8}, false},
+        {GL_UNSIGNED_INT_8_8_8_8_REV, GL_RGBA, 4, 4, {8, 8, 8, 8}, true},
+        {GL_UNSIGNED_INT_10_10_10_2, GL_RGBA, 4, 4, {10, 10, 10, 2}, false},
+        {GL_UNSIGNED_INT_2_10_10_10_REV, GL_RGBA, 4, 4, {10, 10, 10, 2}, true},
+    };
+    static const struct {
+        int row_length, skip_pixels, skip_rows, alignment;
+    } stores[] = {
+        {5, 2, 1, 8}, /* the case valgrind shows Mesa reading past its copy */
+        {0, 1, 2, 4},
+        {7, 3, 0, 2},
+        {4, 0, 3, 8},
+        {0, 2, 0, 1},
+    };
+    enum { W = 3, H = 2, MEM = 1024 };
+    static uint8_t fb[8 * 8 * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    CHECK(c != NULL && OSMesaMakeCurrent(c, fb, GL_UNSIGNED_BYTE, 8, 8));
+    if (!c)
+        return;
+    uint32_t seed = 12345;
+    for (size_t ti = 0; ti < sizeof types / sizeof types[0]; ti++)
+        for (size_t si = 0; si < sizeof stores / sizeof stores[0]; si++) {
+            int s = types[ti].bytes, a = stores[si].alignment;
+            int ncomp = types[ti].format == GL_RGB ? 3 : 4;
+            int n = types[ti].packed ? 1 : ncomp;
+            int l = stores[si].row_length > 0 ? stores[si].row_length : W;
+            int k = s >= a ? n * l : a / s * ((s * n * l + a - 1) / a);
+            uint8_t mem[MEM];
+            memset(mem, 0x5a, sizeof mem);
+            float want[W * H * 4];
+            for (int y = 0; y < H; y++)
+                for (int x = 0; x < W; x++) {
+                    float *w = want + 4 * (y * W + x);
+                    w[3] = 1.0f;
+                    size_t first = (size_t)(stores[si].skip_rows + y) * (size_t)k +
+                                   (size_t)(stores[si].skip_pixels + x) * (size_t)n;
+                    for (int e = 0; e < n; e++) {
+                        seed = seed * 1103515245u + 12345u;
+                        uint32_t v = seed ^ (seed >> 13);
+                        if (s == 2)
+                            v &= 0xffffu;
+                        if (!types[ti].packed && types[ti].bits[0] < 8 * s)
+                            v &= (1u << types[ti].bits[0]) - 1u; /* signed: positive */
+                        /* The element in the machine's order, then its bytes reversed. */
+                        uint8_t native[4];
+                        if (s == 2) {
+                            uint16_t h = (uint16_t)v;
+                            memcpy(native, &h, 2);
+                        } else {
+                            memcpy(native, &v, 4);
+                        }
+                        for (int b = 0; b < s; b++)
+                            mem[(first + (size_t)e) * (size_t)s + (size_t)b] = native[s - 1 - b];
+                        if (!types[ti].packed) {
+                            double max = types[ti].bits[0] == 32 ? 4294967295.0
+                                         : types[ti].type == GL_SHORT ? 32767.0
+                                         : types[ti].type == GL_INT   ? 2147483647.0
+                                                                      : 65535.0;
+                            w[e] = (float)((double)v / max);
+                            continue;
+                        }
+                        int shift = types[ti].rev ? 0 : 8 * s;
+                        for (int q = 0; q < types[ti].packed; q++) {
+                            int bits = types[ti].bits[q];
+                            if (!types[ti].rev)
+                                shift -= bits;
+                            uint32_t field = (v >> shift) & ((1u << bits) - 1u);
+                            if (types[ti].rev)
+                                shift += bits;
+                            w[q] = (float)field / (float)((1u << bits) - 1u);
+                        }
+                    }
+                }
+            sgl_pixel_store ps = store_default();
+            ps.row_length = stores[si].row_length;
+            ps.skip_pixels = stores[si].skip_pixels;
+            ps.skip_rows = stores[si].skip_rows;
+            ps.alignment = a;
+            ps.swap_bytes = GL_TRUE;
+            float got[W * H * 4];
+            sgl_unpack_rgba(&ps, W, H, types[ti].format, types[ti].type, mem, got);
+            int bad = -1;
+            for (int i = 0; i < W * H * 4 && bad < 0; i++)
+                if (fabsf(got[i] - want[i]) > 1e-6f)
+                    bad = i;
+            CHECKF(bad < 0, "type 0x%x store %zu: component %d is %g, the rule gives %g",
+                   types[ti].type, si, bad, bad < 0 ? 0.0 : (double)got[bad],
+                   bad < 0 ? 0.0 : (double)want[bad]);
+            /* The same through glTexImage2D + glGetTexImage and glDrawPixels + glReadPixels,
+             * within one level of the 8-bit rounding. */
+            glPixelStorei(GL_UNPACK_ROW_LENGTH, stores[si].row_length);
+            glPixelStorei(GL_UNPACK_SKIP_PIXELS, stores[si].skip_pixels);
+            glPixelStorei(GL_UNPACK_SKIP_ROWS, stores[si].skip_rows);
+            glPixelStorei(GL_UNPACK_ALIGNMENT, a);
+            glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_TRUE);
+            glPixelStorei(GL_PACK_ALIGNMENT, 1);
+            uint8_t tex[W * H * 4], draw[W * H * 4];
+            glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, W, H, 0, types[ti].format, types[ti].type,
+                         mem);
+            glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
+            glWindowPos2i(0, 0);
+            glDrawPixels(W, H, types[ti].format, types[ti].type, mem);
+            glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, draw);
+            CHECK(glGetError() == GL_NO_ERROR);
+            bad = -1;
+            for (int i = 0; i < W * H * 4 && bad < 0; i++) {
+                float v = want[i] * 255.0f;
+                if (fabsf((float)tex[i] - v) > 1.0f || fabsf((float)draw[i] - v) > 1.0f)
+                    bad = i;
+            }
+            CHECKF(bad < 0, "type 0x%x store %zu, component %d: texture %d, drawn %d, rule %g",
+                   types[ti].type, si, bad, bad < 0 ? 0 : tex[bad], bad < 0 ? 0 : draw[bad],
+                   bad < 0 ? 0.0 : (double)want[bad] * 255.0);
+        }
+    OSMesaDestroyContext(c);
+}
+
 /* Through the GL: every allocation of glDrawPixels, glCopyPixels, glBitmap and of binding a
  * buffer with an accumulation buffer fails once in turn; each reports GL_OUT_OF_MEMORY (or
  * MakeCurrent false) and leaks nothing (the sanitizer build checks the leaks), and the next
@@ -492,6 +647,7 @@ int main(void)
     depth_index();
     packing();
     round_trip();
+    swap_bytes_with_skips();
     transfer();
     out_of_memory();
     list_helpers();
