@@ -10,10 +10,42 @@
  * byte (gluScaleImage, 2D levels) or within one (1D levels) against it. */
 #include "glu_internal.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* The largest image side (width or height, in pixels) any function here takes; larger sides
+ * are GLU_INVALID_VALUE before any arithmetic. With sides up to 2^30 every int computed from a
+ * side stays below 2^31: a side's power of two (nearest_power: at most 2^30), a wrapped index
+ * plus a side in scale() (at most 2 * 2^30 - 1), the loop indices of scale() (a side plus 1).
+ * Products of sides and component counts are computed in size_t (image_bytes, the row loops).
+ * No GL takes a texture near that size (GL_MAX_TEXTURE_SIZE is 4096 in softgl), and at 2^30
+ * the float sample positions of scale() are already 64 pixels apart. */
+#define MIP_MAX_SIDE (1 << 30)
+
+static int side_ok(int n) { return n >= 1 && n <= MIP_MAX_SIDE; }
+
+/* Bytes of a w x h image of nc components of `size` bytes, or 0 when that overflows size_t (no
+ * such buffer can be allocated: the callers report GLU_OUT_OF_MEMORY). w, h, nc >= 1. */
+static size_t image_bytes(int w, int h, int nc, size_t size)
+{
+    size_t n = (size_t)w;
+    if ((size_t)h > SIZE_MAX / n)
+        return 0;
+    n *= (size_t)h;
+    if ((size_t)nc * size > SIZE_MAX / n)
+        return 0;
+    return n * (size_t)nc * size;
+}
+
+/* A filtered value in ushort units to uint16_t, saturating: a NaN (from float data) or any
+ * value outside [0, 65535] would make the plain conversion undefined behaviour. */
+static uint16_t to_u16(float v)
+{
+    return v >= 65535.0f ? 65535 : v > 0.0f ? (uint16_t)v : 0;
+}
 
 typedef struct {
     GLint alignment, row_length, skip_rows, skip_pixels;
@@ -112,8 +144,7 @@ static float to_ushort(const unsigned char *p, GLenum type, int swap)
     default: {
         float v;
         memcpy(&v, b, 4);
-        v = v < 0.0f ? 0.0f : v > 1.0f ? 1.0f : v;
-        return (float)(uint16_t)(v * 65535.0f);
+        return (float)to_u16(v * 65535.0f); /* clamped to [0, 1]; NaN becomes 0 */
     }
     }
 }
@@ -149,11 +180,12 @@ static void unpack_image(const store_modes *m, int w, int h, int nc, GLenum type
     size_t stride = row_stride(m, w, nc, cs);
     const unsigned char *base = (const unsigned char *)data + (size_t)m->skip_rows * stride +
                                 (size_t)m->skip_pixels * (size_t)nc * (size_t)cs;
+    size_t row = (size_t)w * (size_t)nc; /* components per row: more than an int can count */
     for (int y = 0; y < h; y++)
-        for (int x = 0; x < w * nc; x++)
+        for (size_t x = 0; x < row; x++)
         {
-            float u = to_ushort(base + y * stride + (size_t)x * cs, type, m->swap_bytes && cs > 1);
-            out[(size_t)y * w * nc + x] = (uint16_t)(native && type == GL_UNSIGNED_BYTE ? u / 257.0f : u);
+            float u = to_ushort(base + y * stride + x * cs, type, m->swap_bytes && cs > 1);
+            out[(size_t)y * row + x] = (uint16_t)(native && type == GL_UNSIGNED_BYTE ? u / 257.0f : u);
         }
 }
 
@@ -164,13 +196,14 @@ static void pack_image(const store_modes *m, int w, int h, int nc, GLenum type, 
     size_t stride = row_stride(m, w, nc, cs);
     unsigned char *base = (unsigned char *)data + (size_t)m->skip_rows * stride +
                           (size_t)m->skip_pixels * (size_t)nc * (size_t)cs;
+    size_t row = (size_t)w * (size_t)nc;
     for (int y = 0; y < h; y++)
-        for (int x = 0; x < w * nc; x++)
+        for (size_t x = 0; x < row; x++)
         {
-            uint16_t u = in[(size_t)y * w * nc + x];
+            uint16_t u = in[(size_t)y * row + x];
             if (native && type == GL_UNSIGNED_BYTE)
                 u = (uint16_t)(u * 257u);
-            from_ushort(base + y * stride + (size_t)x * cs, type, m->swap_bytes && cs > 1, u);
+            from_ushort(base + y * stride + x * cs, type, m->swap_bytes && cs > 1, u);
         }
 }
 
@@ -184,7 +217,7 @@ static void pack_image(const store_modes *m, int w, int h, int nc, GLenum type, 
 static void scale(int nc, int wi, int hi, const uint16_t *in, int wo, int ho, uint16_t *out,
                   int mip)
 {
-    if (wi == 2 * wo && hi == 2 * ho) {
+    if (wi - wo == wo && hi - ho == ho) { /* wi == 2 * wo, which could overflow */
         for (int y = 0; y < ho; y++)
             for (int x = 0; x < wo; x++)
                 for (int k = 0; k < nc; k++) {
@@ -216,9 +249,11 @@ static void scale(int nc, int wi, int hi, const uint16_t *in, int wo, int ho, ui
                         sum[k] += in[((size_t)row * wi + col) * nc + k] * wgt;
                 }
             }
+            /* to_u16: from sides of about 2^24 float sample positions collapse and the area
+             * can be 0 (the quotient then infinite or NaN) */
             for (int k = 0; k < nc; k++)
                 out[((size_t)i * wo + j) * nc + k] =
-                    (uint16_t)(mip ? sum[k] / (cx * cy) : (sum[k] + 0.5f) / area);
+                    to_u16(mip ? sum[k] / (cx * cy) : (sum[k] + 0.5f) / area);
         }
     }
 }
@@ -229,13 +264,15 @@ GLAPI GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GL
 {
     if (wIn == 0 || hIn == 0 || wOut == 0 || hOut == 0)
         return 0;
-    if (wIn < 0 || hIn < 0 || wOut < 0 || hOut < 0)
+    if (!side_ok(wIn) || !side_ok(hIn) || !side_ok(wOut) || !side_ok(hOut))
         return GLU_INVALID_VALUE;
     int nc = format_components(format);
     if (!nc || !type_size(typeIn) || !type_size(typeOut))
         return GLU_INVALID_ENUM;
-    uint16_t *before = malloc((size_t)wIn * hIn * nc * sizeof *before);
-    uint16_t *after = malloc((size_t)wOut * hOut * nc * sizeof *after);
+    size_t nbefore = image_bytes(wIn, hIn, nc, sizeof(uint16_t));
+    size_t nafter = image_bytes(wOut, hOut, nc, sizeof(uint16_t));
+    uint16_t *before = nbefore ? malloc(nbefore) : NULL;
+    uint16_t *after = nafter ? malloc(nafter) : NULL;
     if (!before || !after) {
         free(before);
         free(after);
@@ -253,7 +290,8 @@ GLAPI GLint GLAPIENTRY gluScaleImage(GLenum format, GLsizei wIn, GLsizei hIn, GL
 }
 
 /* The power of two GLU picks for a texture side: the top two bits of n decide, rounding 3 * 2^k
- * and above up to 4 * 2^k, and below down to 2^k (Mesa's GLU; measured: 5 -> 4, 6 -> 8). */
+ * and above up to 4 * 2^k, and below down to 2^k (Mesa's GLU; measured: 5 -> 4, 6 -> 8).
+ * n <= MIP_MAX_SIDE: the result is at most 2^30 (from 3 * 2^28 up). */
 static int nearest_power(int n)
 {
     int p = 1;
@@ -278,8 +316,10 @@ static GLint build_levels(GLenum target, GLint internal_format, int w, int h, GL
     if (oned)
         h = 1;
     int cs = type_size(type);
-    unsigned char *packed = malloc((size_t)w * h * nc * cs);
-    uint16_t *half = malloc((size_t)(w / 2 + 1) * (h / 2 + 1) * nc * sizeof *half);
+    size_t npacked = image_bytes(w, h, nc, (size_t)cs);
+    size_t nhalf = image_bytes(w / 2 + 1, h / 2 + 1, nc, sizeof(uint16_t));
+    unsigned char *packed = npacked ? malloc(npacked) : NULL;
+    uint16_t *half = nhalf ? malloc(nhalf) : NULL;
     if (!packed || !half) {
         free(packed);
         free(half);
@@ -339,8 +379,10 @@ static GLint build(GLenum target, GLint internal_format, int w, int h, int w2, i
     if (!nc || !type_size(type))
         return GLU_INVALID_ENUM;
     int hh = h ? h : 1, hh2 = h2 ? h2 : 1;
-    uint16_t *img = malloc((size_t)w * hh * nc * sizeof *img);
-    uint16_t *img2 = malloc((size_t)w2 * hh2 * nc * sizeof *img2);
+    size_t nimg = image_bytes(w, hh, nc, sizeof(uint16_t));
+    size_t nimg2 = image_bytes(w2, hh2, nc, sizeof(uint16_t));
+    uint16_t *img = nimg ? malloc(nimg) : NULL;
+    uint16_t *img2 = nimg2 ? malloc(nimg2) : NULL;
     if (!img || !img2) {
         free(img);
         free(img2);
@@ -355,7 +397,7 @@ static GLint build(GLenum target, GLint internal_format, int w, int h, int w2, i
     if (w != w2 || hh != hh2)
         scale(nc, w, hh, img, w2, hh2, img2, !oned);
     else
-        memcpy(img2, img, (size_t)w * hh * nc * sizeof *img);
+        memcpy(img2, img, nimg);
     free(img);
     GLint r = build_levels(target, internal_format, w2, h2, format, type, nc, level, base, max, img2);
     free(img2);
@@ -394,7 +436,7 @@ static void fit_size(int w, int h, int *w2, int *h2)
 GLAPI GLint GLAPIENTRY gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width,
                                          GLenum format, GLenum type, const void *data)
 {
-    if (width < 1)
+    if (!side_ok(width))
         return GLU_INVALID_VALUE;
     int w2, h2;
     fit_size(width, 0, &w2, &h2);
@@ -406,7 +448,7 @@ GLAPI GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, GL
                                          GLsizei height, GLenum format, GLenum type,
                                          const void *data)
 {
-    if (width < 1 || height < 1)
+    if (!side_ok(width) || !side_ok(height))
         return GLU_INVALID_VALUE;
     int w2, h2;
     fit_size(width, height, &w2, &h2);
@@ -414,14 +456,18 @@ GLAPI GLint GLAPIENTRY gluBuild2DMipmaps(GLenum target, GLint internalFormat, GL
     return build(target, internalFormat, width, height, w2, h2, format, type, 0, 0, levels, data);
 }
 
-/* The *Levels forms take a power-of-two image as level `level` and send levels base..max. */
+/* The *Levels forms take a power-of-two image as level `level` and send levels base..max.
+ * The pyramid's last level, level + log2 of the larger side, must be a GLint: a level near
+ * INT_MAX is GLU_INVALID_VALUE, checked without computing the sum. */
 static GLint check_levels(int w, int h, int level, int base, int max)
 {
-    if (w < 1 || h < 1)
+    if (!side_ok(w) || !side_ok(h) || level < 0)
         return GLU_INVALID_VALUE;
-    int top = level + log2_int(w > h ? w : h);
-    if (level < 0 || base < level || base > max || max > top || !is_power_of_two(w) ||
-        !is_power_of_two(h))
+    int steps = log2_int(w > h ? w : h);
+    if (level > INT_MAX - steps)
+        return GLU_INVALID_VALUE;
+    int top = level + steps;
+    if (base < level || base > max || max > top || !is_power_of_two(w) || !is_power_of_two(h))
         return GLU_INVALID_VALUE;
     return 0;
 }

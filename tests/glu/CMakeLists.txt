@@ -6,6 +6,24 @@
 #   glu.<program>      programs printing numbers (projection, scaled images, hit records): the
 #                      softgl build's output must equal the Mesa build's (glu_compare)
 #   glu.image.<scene>  image scenes in scenes/, compared like tests/image's
+#   glu.hostile_sizes  sizes and levels that would overflow an int, NaN data: softgl's GLU only,
+#                      with UBSan's float-cast-overflow check too in the sanitizer build
+
+# ---- hostile sizes: this GLU's sources built into the test, so that the sanitizer build can add
+# the float-to-integer check (gcc's -fsanitize=undefined leaves it out) to the GLU code itself ----
+add_executable(glu_hostile_sizes hostile_sizes.c ${SOFTGL_GLU_SOURCES})
+target_link_libraries(glu_hostile_sizes PRIVATE softgl m)
+set_target_properties(glu_hostile_sizes PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON
+                      C_EXTENSIONS OFF)
+target_compile_options(glu_hostile_sizes PRIVATE -Wall -Wextra)
+if(SOFTGL_SANITIZE)
+  target_compile_options(glu_hostile_sizes PRIVATE -fsanitize=float-cast-overflow
+                         -fno-sanitize-recover=all)
+  target_link_options(glu_hostile_sizes PRIVATE -fsanitize=float-cast-overflow)
+endif()
+add_test(NAME glu.hostile_sizes COMMAND glu_hostile_sizes)
+set_tests_properties(glu.hostile_sizes PROPERTIES LABELS glu TIMEOUT 60)
+
 find_library(GLU_TEST_OSMESA OSMesa)
 find_library(GLU_TEST_MESA_GLU GLU)
 find_program(GLU_TEST_SH sh)
