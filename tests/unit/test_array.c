@@ -6,6 +6,7 @@
 #include "unit.h"
 
 #include <GL/osmesa.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -497,11 +498,99 @@ static void test_errors(void)
     OSMesaDestroyContext(c);
 }
 
+/* glArrayElement with a negative index names no element: GL 1.5 gives no error for it (nor for
+ * any index beyond the arrays: their contents are the client's), and softgl ignores it (no
+ * error, no vertex, no current value changed) rather than read before the array; the same when
+ * it is compiled into a display list (nothing is recorded) or compiled and executed. The
+ * arrays are malloc'd to exactly two elements, so a read before them is a heap-buffer-overflow
+ * under ASan. */
+static void test_negative_element(void)
+{
+    static uint8_t fb[8 * 8 * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    if (!c || !OSMesaMakeCurrent(c, fb, GL_UNSIGNED_BYTE, 8, 8)) {
+        CHECK(false);
+        return;
+    }
+    sgl_context *ctx = sgl_current();
+    GLfloat *pos = malloc(2 * 2 * sizeof *pos);
+    GLubyte *col = malloc(2 * 4 * sizeof *col);
+    GLfloat *nrm = malloc(2 * 3 * sizeof *nrm);
+    if (!pos || !col || !nrm) {
+        CHECK(false);
+        free(pos);
+        free(col);
+        free(nrm);
+        OSMesaDestroyContext(c);
+        return;
+    }
+    const GLfloat p[4] = {0.5f, 0.5f, 2.5f, 2.5f}, n[6] = {0, 1, 0, 1, 0, 0};
+    const GLubyte k[8] = {255, 0, 0, 255, 0, 255, 0, 255};
+    memcpy(pos, p, sizeof p);
+    memcpy(col, k, sizeof k);
+    memcpy(nrm, n, sizeof n);
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0, 8, 0, 8, -1, 1);
+    glVertexPointer(2, GL_FLOAT, 0, pos);
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, col);
+    glNormalPointer(GL_FLOAT, 0, nrm);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    static const GLint bad[] = {-1, -2, INT_MIN};
+    for (int mode = 0; mode < 3; mode++) /* immediate, GL_COMPILE + glCallList, COMPILE_AND_EXECUTE */
+        for (size_t b = 0; b < sizeof bad / sizeof bad[0]; b++) {
+            glClearColor(0, 0, 0, 0);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glColor4f(0.25f, 0.5f, 0.75f, 1.0f);
+            glNormal3f(0, 0, 1);
+            if (mode > 0)
+                glNewList(1, mode == 1 ? GL_COMPILE : GL_COMPILE_AND_EXECUTE);
+            glArrayElement(bad[b]); /* outside glBegin/glEnd: current values only */
+            glBegin(GL_POINTS);
+            glArrayElement(bad[b]);
+            glEnd();
+            if (mode > 0) {
+                glEndList();
+                glCallList(1);
+            }
+            GLenum err = glGetError();
+            CHECKF(err == GL_NO_ERROR, "mode %d index %d: error 0x%x", mode, bad[b], err);
+            CHECKF(ctx->current.color[0] == 0.25f && ctx->current.color[1] == 0.5f &&
+                       ctx->current.color[2] == 0.75f && ctx->current.normal[2] == 1.0f,
+                   "mode %d index %d: current colour %g %g %g, normal z %g", mode, bad[b],
+                   ctx->current.color[0], ctx->current.color[1], ctx->current.color[2],
+                   ctx->current.normal[2]);
+            int lit = 0;
+            for (size_t i = 0; i < sizeof fb; i++)
+                lit += fb[i] != 0;
+            CHECKF(lit == 0, "mode %d index %d: %d bytes drawn", mode, bad[b], lit);
+        }
+    /* Index 1 (the last element) still works, in both ways: a green point at (2, 2). */
+    glNewList(1, GL_COMPILE);
+    glBegin(GL_POINTS);
+    glArrayElement(1);
+    glEnd();
+    glEndList();
+    glCallList(1);
+    CHECK(fb[(2 * 8 + 2) * 4 + 1] == 255 && fb[(2 * 8 + 2) * 4 + 0] == 0);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glDeleteLists(1, 1);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    free(pos);
+    free(col);
+    free(nrm);
+    OSMesaDestroyContext(c);
+}
+
 int main(void)
 {
     test_conversion_table();
     test_strides();
     test_interleaved();
     test_errors();
+    test_negative_element();
     return UNIT_DONE();
 }
