@@ -185,7 +185,8 @@ static void unpack_image(const store_modes *m, int w, int h, int nc, GLenum type
         for (size_t x = 0; x < row; x++)
         {
             float u = to_ushort(base + y * stride + x * cs, type, m->swap_bytes && cs > 1);
-            out[(size_t)y * row + x] = (uint16_t)(native && type == GL_UNSIGNED_BYTE ? u / 257.0f : u);
+            out[(size_t)y * row + x] =
+                (uint16_t)(native && type == GL_UNSIGNED_BYTE ? u / 257.0f : u);
         }
 }
 

@@ -520,9 +520,10 @@ static void get_tex_image_formats(void)
                 ok &= us[k] == (k < reads[r].n ? want * 257 : 7);
                 ok &= k < reads[r].n ? t_close(fl[k], (float)want / 255.0f) : fl[k] == -7.0f;
             }
-            t_result(__FILE__, __LINE__, ok, "glGetTexImage", "got %d %d %d %d, %d %d %d %d, %g %g %g %g",
-                     ub[0], ub[1], ub[2], ub[3], us[0], us[1], us[2], us[3], (double)fl[0],
-                     (double)fl[1], (double)fl[2], (double)fl[3]);
+            t_result(__FILE__, __LINE__, ok, "glGetTexImage",
+                     "got %d %d %d %d, %d %d %d %d, %g %g %g %g", ub[0], ub[1], ub[2], ub[3],
+                     us[0], us[1], us[2], us[3], (double)fl[0], (double)fl[1], (double)fl[2],
+                     (double)fl[3]);
         }
         t_item = (long)b;
         CHECK_ERR(GL_INVALID_OPERATION, glGetTexImage(tg, 0, GL_DEPTH_COMPONENT, GL_FLOAT, zbuf));
@@ -541,7 +542,8 @@ static void get_tex_image_formats(void)
     for (size_t r = 0; r < T_COUNT(reads); r++) {
         t_item = (long)r;
         GLubyte ub[4] = {7, 7, 7, 7};
-        CHECK_ERR(GL_INVALID_OPERATION, glGetTexImage(tg, 0, reads[r].format, GL_UNSIGNED_BYTE, ub));
+        CHECK_ERR(GL_INVALID_OPERATION,
+                  glGetTexImage(tg, 0, reads[r].format, GL_UNSIGNED_BYTE, ub));
         CHECK(ub[0] == 7);
     }
     t_item = T_NO_ITEM;

@@ -538,7 +538,9 @@ static void test_negative_element(void)
     glEnableClientState(GL_COLOR_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
     static const GLint bad[] = {-1, -2, INT_MIN};
-    for (int mode = 0; mode < 3; mode++) /* immediate, GL_COMPILE + glCallList, COMPILE_AND_EXECUTE */
+    /* mode 0: immediate; 1: GL_COMPILE, then glCallList; 2: GL_COMPILE_AND_EXECUTE, then
+     * glCallList too. */
+    for (int mode = 0; mode < 3; mode++)
         for (size_t b = 0; b < sizeof bad / sizeof bad[0]; b++) {
             glClearColor(0, 0, 0, 0);
             glClear(GL_COLOR_BUFFER_BIT);
