@@ -8,7 +8,8 @@
 /* ---- Capabilities whose stage comes later ------------------------------------------------------
  * GL_TEXTURE_*, GL_TEXTURE_GEN_*, GL_FOG, GL_BLEND, GL_ALPHA_TEST, GL_STENCIL_TEST, GL_COLOR_LOGIC_OP,
  * GL_INDEX_LOGIC_OP, GL_COLOR_SUM, GL_MULTISAMPLE and its sample-coverage caps, GL_AUTO_NORMAL and
- * the GL_MAP1_* / GL_MAP2_* evaluator caps have no field in sgl_context yet. glEnable stores them
+ * the GL_MAP1_* / GL_MAP2_* evaluator caps have no field in sgl_context (the evaluator entry
+ * points of api_eval.c read theirs with sgl_enable_extra_get()). glEnable stores them
  * here so that glIsEnabled, glGet and glPush/PopAttrib work for them now; the stage that implements
  * one reads it with sgl_enable_extra_get() (or moves it into the context and out of this list). */
 /* sgl_enable_extra itself is defined in context.h (ctx->enable_extra). */

@@ -7,6 +7,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "eval.h"
 #include "texture.h"
 
 /* ---- Implementation limits (reported through glGet) ---------------------------------------- */
@@ -270,6 +271,10 @@ typedef struct sgl_context {
     sgl_enable_extra enable_extra; /* caps without a stage yet, XOR their initial values
                                       (api_enable.c) */
 
+    /* Evaluators (eval.c): the maps, and the grids of GL_EVAL_BIT. Their enables are
+     * capabilities of enable_extra (api_enable.c). */
+    sgl_eval_state eval;
+
     /* Hints (GL_HINT_BIT) */
     GLenum hint_perspective, hint_point_smooth, hint_line_smooth, hint_polygon_smooth, hint_fog;
     GLenum hint_phong;          /* GL_PHONG_HINT_WIN (accepted and queryable; no effect) */
@@ -342,6 +347,8 @@ typedef struct sgl_context {
         int count;              /* vertices captured (input attributes below) */
         int processed;          /* of those, vertices already transformed and lit into out[] */
         bool continued;         /* an earlier flush of this glBegin/glEnd already drew vertices */
+        bool quad_strip_12;     /* GL_QUAD_STRIP quads split along 2i+1 - 2i+2 instead of 2i -
+                                   2i+3: only glEvalMesh2(GL_FILL) sets it (eval.c) */
         float obj[SGL_BATCH_SIZE][4];
         float normal[SGL_BATCH_SIZE][3];
         float color[SGL_BATCH_SIZE][4];

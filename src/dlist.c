@@ -47,6 +47,8 @@ enum {
                           format, xorig, yorig, xmove, ymove, data index of the unpacked image
                           (UINT32_MAX: none; sgl_pixels_list_replay) */
     SGL_OP_STIPPLE,    /* glPolygonStipple: data index of the 32 unpacked rows */
+    SGL_OP_MAP,        /* glMap1/glMap2: dimensions, target, u1, u2, uorder, v1, v2, vorder, data
+                          index of the u-major control points */
     SGL_OP_COUNT
 };
 
@@ -697,6 +699,72 @@ void sgl_dlist_save_PolygonStipple(sgl_context *ctx, const GLubyte *mask)
         d[j].u = rows[j];
 }
 
+/* ---- Evaluator maps (api_eval.c) ------------------------------------------------------------- */
+
+static void save_map(sgl_context *ctx, int dims, GLenum target, float u1, float u2, GLint ustride,
+                     GLint uorder, float v1, float v2, GLint vstride, GLint vorder,
+                     const GLfloat *fp, const GLdouble *dp)
+{
+    int m;
+    GLenum err = sgl_eval_map_error(dims, target, u1, u2, ustride, uorder, v1, v2, vstride, vorder,
+                                    fp ? (const void *)fp : (const void *)dp, &m);
+    if (err != GL_NO_ERROR) {
+        save_error(ctx, err);
+        return;
+    }
+    if (dims == 1) {
+        vstride = 0;
+        vorder = 1;
+    }
+    sgl_dlist_word *w = node(ctx, SGL_OP_MAP, 9);
+    if (!w)
+        return;
+    w[1].u = (GLuint)dims;
+    w[2].u = target;
+    w[3].f = u1;
+    w[4].f = u2;
+    w[5].i = uorder;
+    w[6].f = v1;
+    w[7].f = v2;
+    w[8].i = vorder;
+    const int k = sgl_eval_components(m);
+    const size_t n = (size_t)uorder * (size_t)vorder * (size_t)k; /* at most 3600 */
+    float cp[SGL_MAX_EVAL_ORDER * SGL_MAX_EVAL_ORDER * 4];
+    sgl_eval_gather(cp, k, ustride, uorder, vstride, vorder, fp, dp);
+    sgl_dlist_word *d = data(ctx, n, &w[9]);
+    if (!d)
+        return;
+    for (size_t i = 0; i < n; i++)
+        d[i].f = cp[i];
+}
+
+void sgl_dlist_save_Map1f(sgl_context *ctx, GLenum target, GLfloat u1, GLfloat u2, GLint stride,
+                          GLint order, const GLfloat *points)
+{
+    save_map(ctx, 1, target, u1, u2, stride, order, 0.0f, 1.0f, 0, 1, points, NULL);
+}
+
+void sgl_dlist_save_Map1d(sgl_context *ctx, GLenum target, GLdouble u1, GLdouble u2, GLint stride,
+                          GLint order, const GLdouble *points)
+{
+    save_map(ctx, 1, target, (float)u1, (float)u2, stride, order, 0.0f, 1.0f, 0, 1, NULL, points);
+}
+
+void sgl_dlist_save_Map2f(sgl_context *ctx, GLenum target, GLfloat u1, GLfloat u2, GLint ustride,
+                          GLint uorder, GLfloat v1, GLfloat v2, GLint vstride, GLint vorder,
+                          const GLfloat *points)
+{
+    save_map(ctx, 2, target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points, NULL);
+}
+
+void sgl_dlist_save_Map2d(sgl_context *ctx, GLenum target, GLdouble u1, GLdouble u2,
+                          GLint ustride, GLint uorder, GLdouble v1, GLdouble v2, GLint vstride,
+                          GLint vorder, const GLdouble *points)
+{
+    save_map(ctx, 2, target, (float)u1, (float)u2, ustride, uorder, (float)v1, (float)v2, vstride,
+             vorder, NULL, points);
+}
+
 void sgl_dlist_save_PrioritizeTextures(sgl_context *ctx, GLsizei n, const GLuint *textures,
                                        const GLclampf *priorities)
 {
@@ -812,6 +880,16 @@ static void replay(sgl_context *ctx, const sgl_dlist_word *code, size_t len,
                 rows[j] = d[p[1].u + (GLuint)j].u;
             sgl_polygon_stipple_set(ctx, rows);
             p += 2;
+            break;
+        }
+        case SGL_OP_MAP: { /* dense u-major points: strides of one point and one u-row */
+            const GLint k = sgl_eval_components(sgl_eval_map_index(p[2].u, &(int){0}));
+            const GLfloat *cp = &d[p[9].u].f;
+            if (p[1].u == 1)
+                glMap1f(p[2].u, p[3].f, p[4].f, k, p[5].i, cp);
+            else
+                glMap2f(p[2].u, p[3].f, p[4].f, k * p[8].i, p[5].i, p[6].f, p[7].f, k, p[8].i, cp);
+            p += 10;
             break;
         }
         case SGL_OP_PRIORITIZE: {

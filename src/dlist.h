@@ -64,6 +64,15 @@ void sgl_dlist_free(sgl_context *ctx); /* safe on a context whose init failed */
     X(FogCoordf, 1, (F))                                                                          \
     X(Indexf, 1, (F))                                                                             \
     X(Rectf, 4, (F, F, F, F))                                                                     \
+    /* api_eval.c (glMap1/glMap2: hand-written below) */                                          \
+    X(MapGrid1f, 3, (I, F, F))                                                                    \
+    X(MapGrid2f, 6, (I, F, F, I, F, F))                                                           \
+    X(EvalCoord1f, 1, (F))                                                                        \
+    X(EvalCoord2f, 2, (F, F))                                                                     \
+    X(EvalPoint1, 1, (I))                                                                         \
+    X(EvalPoint2, 2, (I, I))                                                                      \
+    X(EvalMesh1, 3, (U, I, I))                                                                    \
+    X(EvalMesh2, 5, (U, I, I, I, I))                                                              \
     X(Clear, 1, (U))                                                                              \
     /* api_matrix.c */                                                                            \
     X(MatrixMode, 1, (U))                                                                         \
@@ -273,6 +282,18 @@ void sgl_dlist_save_TexSubImage1D(sgl_context *ctx, GLenum target, GLint level, 
 void sgl_dlist_save_TexSubImage2D(sgl_context *ctx, GLenum target, GLint level, GLint xoffset,
                                   GLint yoffset, GLsizei width, GLsizei height, GLenum format,
                                   GLenum type, const GLvoid *pixels);
+/* glMap1/glMap2 copy their control points now, in u-major order as floats (doubles converted, as
+ * Mesa does); an argument error is recorded for replay. */
+void sgl_dlist_save_Map1f(sgl_context *ctx, GLenum target, GLfloat u1, GLfloat u2, GLint stride,
+                          GLint order, const GLfloat *points);
+void sgl_dlist_save_Map1d(sgl_context *ctx, GLenum target, GLdouble u1, GLdouble u2, GLint stride,
+                          GLint order, const GLdouble *points);
+void sgl_dlist_save_Map2f(sgl_context *ctx, GLenum target, GLfloat u1, GLfloat u2, GLint ustride,
+                          GLint uorder, GLfloat v1, GLfloat v2, GLint vstride, GLint vorder,
+                          const GLfloat *points);
+void sgl_dlist_save_Map2d(sgl_context *ctx, GLenum target, GLdouble u1, GLdouble u2,
+                          GLint ustride, GLint uorder, GLdouble v1, GLdouble v2, GLint vstride,
+                          GLint vorder, const GLdouble *points);
 /* glPolygonStipple: the pattern is unpacked with the pixel store in effect at compile time. */
 void sgl_dlist_save_PolygonStipple(sgl_context *ctx, const GLubyte *mask);
 void sgl_dlist_save_PrioritizeTextures(sgl_context *ctx, GLsizei n, const GLuint *textures,

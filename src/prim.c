@@ -257,6 +257,13 @@ void sgl_prim_draw_part(sgl_context *ctx, GLenum mode, const sgl_vertex *verts,
          * provoking vertex 2i+3. Edge flags do not apply to strips. */
         for (int i = 0; i + 3 < count; i += 2) {
             const sgl_vertex *a = V(i), *b = V(i + 1), *c = V(i + 2), *d = V(i + 3);
+            if (ctx->batch.quad_strip_12) {
+                /* glEvalMesh2's quads, split along the other diagonal as (2i, 2i+1, 2i+2) and
+                 * (2i+2, 2i+1, 2i+3): the triangles Mesa draws its meshes with (eval.c). */
+                triangle(ctx, a, b, c, E_AB | E_CA, d);
+                triangle(ctx, c, b, d, E_BC | E_CA, d);
+                continue;
+            }
             triangle(ctx, c, a, d, E_AB | E_CA, d);
             triangle(ctx, a, b, d, E_AB | E_BC, d);
         }

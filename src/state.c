@@ -44,6 +44,7 @@ void sgl_state_free(sgl_context *ctx)
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
         sgl_free(ctx->texture[u].m);
     sgl_tex_free(ctx); /* texture objects and names (texture.c) */
+    sgl_eval_free(&ctx->eval); /* evaluator control points (eval.c) */
 
     ctx->modelview.m = ctx->projection.m = NULL;
     for (int u = 0; u < SGL_MAX_TEXTURE_UNITS; u++)
@@ -103,6 +104,7 @@ void sgl_state_init(sgl_context *ctx)
     ctx->prim = SGL_PRIM_NONE;
 
     ctx->matrix_mode = GL_MODELVIEW;
+    sgl_eval_init(&ctx->eval);
     ctx->normalize = false;
     ctx->rescale_normal = false;
 

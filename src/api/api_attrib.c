@@ -483,6 +483,18 @@ static bool restore_eval(sgl_context *ctx, const void *in)
     return sgl_enable_extra_restore(ctx, in, eval_caps, COUNT(eval_caps));
 }
 
+/* GL_EVAL_BIT's grids (the maps themselves are not attribute state). */
+static void save_eval_grid(const sgl_context *ctx, void *out)
+{
+    *(sgl_eval_grid *)out = ctx->eval.grid;
+}
+
+static bool restore_eval_grid(sgl_context *ctx, const void *in)
+{
+    ctx->eval.grid = *(const sgl_eval_grid *)in;
+    return true;
+}
+
 static bool restore_multisample(sgl_context *ctx, const void *in)
 {
     return sgl_enable_extra_restore(ctx, in, multisample_caps, COUNT(multisample_caps));
@@ -510,6 +522,7 @@ static const group server_groups[] = {
     GROUP(GL_TEXTURE_BIT, texture_attr, texture),
     { GL_FOG_BIT, sizeof(sgl_enable_extra), save_extra, restore_fog },
     { GL_EVAL_BIT, sizeof(sgl_enable_extra), save_extra, restore_eval },
+    { GL_EVAL_BIT, sizeof(sgl_eval_grid), save_eval_grid, restore_eval_grid },
     { GL_MULTISAMPLE_BIT, sizeof(sgl_enable_extra), save_extra, restore_multisample },
     /* api_fragment.c: fog parameters and the polygon stipple pattern */
     { GL_FOG_BIT, SGL_FRAGOPS_FOG_ATTR_SIZE, sgl_fragops_save_fog, sgl_fragops_restore_fog },

@@ -122,6 +122,13 @@ static int query(const sgl_context *ctx, GLenum pname, double *v, conv *cls)
         *cls = tex_float ? CONV_FLOAT : CONV_INT;
         return n;
     }
+    /* Evaluator limit and grids (eval.c). */
+    bool eval_float;
+    n = sgl_eval_get(ctx, pname, v, &eval_float);
+    if (n) {
+        *cls = eval_float ? CONV_FLOAT : CONV_INT;
+        return n;
+    }
     /* Render mode, name stack, selection and feedback buffers (select.c). */
     n = sgl_select_get(ctx, pname, v);
     if (n) {

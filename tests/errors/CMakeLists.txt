@@ -32,6 +32,7 @@ set(SGL_ERRORS_GROUPS
   attrib_stack
   osmesa_api
   errors_select
+  errors_eval
 )
 
 function(sgl_errors_program target group)

@@ -18,18 +18,6 @@
 
 #ifndef T_MESA
 #define T_MESA 0
-/* Calls and checks of entry points softgl does not have (evaluators): compiled and run in the
- * Mesa build, so the expectations are already proven against Mesa, and in the softgl build once
- * T_HAVE_EVALUATORS is defined. Counted as skipped otherwise. */
-#if T_MESA || defined(T_HAVE_EVALUATORS)
-#define LATER(...)                                                             \
-    do {                                                                       \
-        __VA_ARGS__;                                                           \
-    } while (0)
-#else
-#define LATER(...) t_skip(__FILE__, __LINE__)
-#endif
-
 #endif
 
 /* Buffer every program renders into: deliberately not square so that a
@@ -111,16 +99,5 @@ int t_close(float got, float want);
         }                                                                      \
     } while (0)
 
-/* Calls and checks of entry points softgl does not have (evaluators): compiled and run in the
- * Mesa build, so the expectations are already proven against Mesa, and in the softgl build once
- * T_HAVE_EVALUATORS is defined. Counted as skipped otherwise. */
-#if T_MESA || defined(T_HAVE_EVALUATORS)
-#define LATER(...)                                                             \
-    do {                                                                       \
-        __VA_ARGS__;                                                           \
-    } while (0)
-#else
-#define LATER(...) t_skip(__FILE__, __LINE__)
-#endif
 
 #endif

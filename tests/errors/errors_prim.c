@@ -73,7 +73,7 @@ static void allowed_inside(void)
               glArrayElement(1);
               glCallList(list);
               glCallLists(1, GL_UNSIGNED_INT, &list);
-              LATER(glEvalCoord1f(0.5f); glEvalPoint1(0));
+              glEvalCoord1f(0.5f); glEvalPoint1(0);
               glEnd());
     glDisableClientState(GL_VERTEX_ARRAY);
     CHECK_GETF(GL_CURRENT_COLOR, 0.25f, 0.5f, 0.75f, 1);

@@ -64,6 +64,20 @@ static bool workload(unsigned char *small, unsigned char *big, float (*verts)[3]
         glVertex3fv(verts[i]);
     glEnd();
     ok &= error_ok();
+    /* Evaluators (eval.c): each glMap allocates its control points, in a list too. */
+    {
+        static const GLfloat cp[4][4][3] = {{{0}}};
+        glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, &cp[0][0][0]);
+        glNewList(list ? list + 1 : 2, GL_COMPILE);
+        glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, &cp[0][0][0]);
+        glEndList();
+        glCallList(list ? list + 1 : 2);
+        glEnable(GL_MAP2_VERTEX_3);
+        glMapGrid2f(4, 0, 1, 4, 0, 1);
+        glEvalMesh2(GL_FILL, 0, 4, 0, 4);
+        glDisable(GL_MAP2_VERTEX_3);
+        ok &= error_ok();
+    }
     /* Texturing (api_texture.c): names, objects, images, mipmap generation, copies, and an
      * image in a display list. */
     {
