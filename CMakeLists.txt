@@ -129,8 +129,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/softglConfig.cmake
 find_package(PNG)
 if(PNG_FOUND)
   # Argument parsing, the OSMesa context and PNG output, shared by every example.
-  add_library(softgl_example STATIC examples/example.c tools/render/image.c)
-  target_include_directories(softgl_example PRIVATE tools/render)
+  add_library(softgl_example STATIC examples/example.c tools/render/image.c
+              src/glut/glut_output.c)
+  target_include_directories(softgl_example PRIVATE tools/render src/glut)
   target_link_libraries(softgl_example PUBLIC softgl PNG::PNG)
   add_executable(lit_scene examples/lit_scene.c)
   target_link_libraries(lit_scene PRIVATE softgl_example m)

@@ -18,6 +18,7 @@ set(SOFTGL_GLUT_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/glut_init.c
   ${CMAKE_CURRENT_SOURCE_DIR}/glut_main.c
   ${CMAKE_CURRENT_SOURCE_DIR}/glut_menu.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/glut_output.c
   ${CMAKE_CURRENT_SOURCE_DIR}/glut_shapes.c
   ${CMAKE_CURRENT_SOURCE_DIR}/glut_window.c)
 set(SOFTGL_GLUT_HAVE_X11 OFF)

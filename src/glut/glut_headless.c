@@ -17,6 +17,7 @@
  * otherwise) once SOFTGL_GLUT_FRAMES frames are written; it stops with an error after
  * SGL_GLUT_MAX_DISPLAYS_WITHOUT_SWAP steps in a row that wrote no frame. */
 #include "glut_internal.h"
+#include "glut_output.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -49,11 +50,34 @@ static struct {
     bool pointer_set;       /* glutWarpPointer or a scripted mouse event moved the pointer */
 } hl;
 
+/* Longest frame file name in bytes, its NUL included: PATH_MAX (4096 on Linux), the most a
+ * system call takes, so no longer name could be opened anyway. Checking against it before
+ * formatting keeps a pattern such as %999999999d from having snprintf build (and the error
+ * message print) a 1 GB name. */
+#ifdef PATH_MAX
+#define HEADLESS_MAX_NAME PATH_MAX
+#else
+#define HEADLESS_MAX_NAME 4096
+#endif
+
+/* Longest part of a SOFTGL_GLUT_KEYS entry or setting quoted in a message, in bytes: enough to
+ * recognise it, short enough that a megabyte of environment does not flood the terminal. */
+#define HEADLESS_MAX_QUOTE 80
+
+/* printf arguments "%.*s%s" for s, cut after HEADLESS_MAX_QUOTE bytes with "..." */
+#define QUOTE(s) (strlen(s) > HEADLESS_MAX_QUOTE ? HEADLESS_MAX_QUOTE : (int)strlen(s)), (s), \
+                 (strlen(s) > HEADLESS_MAX_QUOTE ? "..." : "")
+
 /* The pattern may hold one integer conversion (the frame number) and %% escapes, nothing
- * else: it is a user string and goes to snprintf. */
+ * else: it is a user string and goes to snprintf. Its field width and its length are bounded
+ * by HEADLESS_MAX_NAME. */
 static void check_pattern(const char *p)
 {
     int conversions = 0;
+    size_t len = strlen(p);
+    if (len >= HEADLESS_MAX_NAME)
+        sgl_glut_fatal("SOFTGL_GLUT_OUTPUT is %zu bytes long: a file name must be shorter than "
+                       "%d bytes (PATH_MAX)", len, HEADLESS_MAX_NAME);
     for (; *p; p++) {
         if (*p != '%')
             continue;
@@ -62,8 +86,14 @@ static void check_pattern(const char *p)
             continue;
         while (*p && strchr("-+ #0", *p))
             p++;
-        while (*p >= '0' && *p <= '9')
-            p++;
+        long width = 0;
+        for (; *p >= '0' && *p <= '9'; p++) {
+            width = width * 10 + (*p - '0'); /* stops at HEADLESS_MAX_NAME: cannot overflow */
+            if (width >= HEADLESS_MAX_NAME)
+                sgl_glut_fatal("SOFTGL_GLUT_OUTPUT: a field width of %d or more in the file name "
+                               "pattern would make a name longer than PATH_MAX",
+                               HEADLESS_MAX_NAME);
+        }
         if (!*p || !strchr("diuxXo", *p))
             sgl_glut_fatal("SOFTGL_GLUT_OUTPUT: only one integer conversion such as %%03d (the "
                            "frame number) may appear in the file name pattern");
@@ -94,6 +124,22 @@ static bool parse_int(const char *s, int *v)
     return true;
 }
 
+/* A pointer coordinate at *s: an optional minus sign and digits, no blanks. *s moves past it
+ * and *digits, *ndigits give the text as typed, for a message. Returns false when no number is
+ * there; a value beyond long saturates (strtol's ERANGE) and so fails the caller's range check. */
+static bool read_coord(const char **s, long *v, const char **digits, int *ndigits)
+{
+    const char *p = *s;
+    if (!((p[0] >= '0' && p[0] <= '9') || (p[0] == '-' && p[1] >= '0' && p[1] <= '9')))
+        return false;
+    char *end;
+    *v = strtol(p, &end, 10);
+    *digits = p;
+    *ndigits = (int)(end - p);
+    *s = end;
+    return true;
+}
+
 /* One entry: "", "none", a character, a key name, modifiers "shift+", "ctrl+", "alt+" before
  * either, or a mouse event "click:X:Y" / "mclick:X:Y" / "rclick:X:Y" / "move:X:Y". */
 static void parse_event(char *item, long index, script_event *ev)
@@ -114,12 +160,21 @@ static void parse_event(char *item, long index, script_event *ev)
         size_t n = strlen(clicks[b]);
         if (strncmp(s, clicks[b], n) != 0)
             continue;
-        char *colon = strchr(s + n, ':');
-        if (colon)
-            *colon = '\0';
-        if (!colon || !parse_int(s + n, &ev->x) || !parse_int(colon + 1, &ev->y))
-            sgl_glut_fatal("SOFTGL_GLUT_KEYS entry %ld: '%s' needs two coordinates, as %sX:Y",
-                           index + 1, item, clicks[b]);
+        const char *p = s + n, *text[2];
+        long xy[2];
+        int len[2];
+        if (!read_coord(&p, &xy[0], &text[0], &len[0]) || *p++ != ':' ||
+            !read_coord(&p, &xy[1], &text[1], &len[1]) || *p)
+            sgl_glut_fatal("SOFTGL_GLUT_KEYS entry %ld: '%.*s%s' needs two coordinates, as %sX:Y",
+                           index + 1, QUOTE(item), clicks[b]);
+        for (int k = 0; k < 2; k++)
+            if (xy[k] < -SGL_GLUT_MAX_COORD || xy[k] > SGL_GLUT_MAX_COORD)
+                sgl_glut_fatal("SOFTGL_GLUT_KEYS entry %ld: '%.*s%s': coordinate %.*s%s out of "
+                               "range (%d..%d)", index + 1, QUOTE(item),
+                               len[k] > 24 ? 24 : len[k], text[k], len[k] > 24 ? "..." : "",
+                               -SGL_GLUT_MAX_COORD, SGL_GLUT_MAX_COORD);
+        ev->x = (int)xy[0];
+        ev->y = (int)xy[1];
         ev->kind = b < 3 ? EV_CLICK : EV_MOVE;
         ev->code = b == 0 ? GLUT_LEFT_BUTTON : b == 1 ? GLUT_MIDDLE_BUTTON : GLUT_RIGHT_BUTTON;
         return;
@@ -148,10 +203,10 @@ static void parse_event(char *item, long index, script_event *ev)
         ev->code = GLUT_KEY_F1 + f - 1;
         return;
     }
-    sgl_glut_fatal("SOFTGL_GLUT_KEYS entry %ld: unknown key '%s' (use a character, esc, space, "
+    sgl_glut_fatal("SOFTGL_GLUT_KEYS entry %ld: unknown key '%.*s%s' (use a character, esc, space, "
                    "enter, tab, backspace, delete, comma, plus, up, down, left, right, pageup, "
                    "pagedown, home, end, insert, f1..f12, click:X:Y, rclick:X:Y, mclick:X:Y, "
-                   "move:X:Y, or nothing)", index + 1, item);
+                   "move:X:Y, or nothing)", index + 1, QUOTE(item));
 }
 
 /* SOFTGL_GLUT_KEYS: exits with a message naming the entry on a bad one */
@@ -191,8 +246,8 @@ static void headless_init(const char *display_name)
     if (frames && *frames) {
         int v;
         if (!parse_int(frames, &v) || v < 1)
-            sgl_glut_fatal("SOFTGL_GLUT_FRAMES must be a positive number of frames, not '%s'",
-                           frames);
+            sgl_glut_fatal("SOFTGL_GLUT_FRAMES must be a number of frames in 1..%d, not '%.*s%s'",
+                           INT_MAX, QUOTE(frames));
         hl.frames_wanted = v;
     }
     parse_keys(getenv("SOFTGL_GLUT_KEYS"));
@@ -241,6 +296,8 @@ static void headless_close(sgl_glut_window *w)
  * before the extension so several windows never overwrite each other's frames. */
 static char *frame_name(const sgl_glut_window *w, int n)
 {
+    /* check_pattern bounded the pattern and its field width by HEADLESS_MAX_NAME, so this is at
+     * most about twice that */
     int len = snprintf(NULL, 0, hl.pattern, n);
     if (len < 0)
         sgl_glut_fatal("SOFTGL_GLUT_OUTPUT: cannot format the file name pattern");
@@ -248,6 +305,9 @@ static char *frame_name(const sgl_glut_window *w, int n)
     if (w->id != 1)
         snprintf(suffix, sizeof suffix, "-w%d", w->id);
     size_t slen = strlen(suffix);
+    if ((size_t)len + slen >= HEADLESS_MAX_NAME)
+        sgl_glut_fatal("SOFTGL_GLUT_OUTPUT: frame %d's file name would be %zu bytes, longer than "
+                       "PATH_MAX (%d)", n, (size_t)len + slen, HEADLESS_MAX_NAME);
     char *name = sgl_glut_xmalloc((size_t)len + slen + 1);
     snprintf(name, (size_t)len + 1, hl.pattern, n);
     if (slen) {
@@ -279,12 +339,23 @@ static void write_png(const char *path, const sgl_glut_window *w)
             memcpy(tmp + 3 * i, w->pixels + 4 * i, 3);
         rgb = tmp;
     }
+    /* glut_output.c: a random temporary renamed over a missing or regular file, in place for a
+     * device or FIFO, a refusal for anything else; never through a planted link */
+    sgl_glut_output out;
+    if (sgl_glut_output_open(&out, path) != 0) {
+        free(tmp);
+        sgl_glut_fatal("frame %s: %s", path, out.error);
+    }
     /* a negative row stride: the buffer's first row is the bottom one, PNG's the top */
-    int ok = png_image_write_to_file(&img, path, 0, rgb, -(png_int_32)(3 * w->width), NULL);
+    int ok = png_image_write_to_stdio(&img, out.file, 0, rgb, -(png_int_32)(3 * w->width), NULL);
     free(tmp);
-    if (!ok)
-        sgl_glut_fatal("cannot write frame %s: %s", path, img.message);
+    if (!ok) {
+        sgl_glut_output_discard(&out);
+        sgl_glut_fatal("frame %s: cannot write PNG: %s", path, img.message);
+    }
     png_image_free(&img);
+    if (sgl_glut_output_commit(&out) != 0)
+        sgl_glut_fatal("frame %s: %s", path, out.error);
 }
 
 static void headless_present(sgl_glut_window *w)

@@ -68,42 +68,48 @@ char *sgl_glut_strdup(const char *s)
     return d;
 }
 
+/* Digits at *s (no sign, no blanks: the sign of an offset is the geometry's own) as a number
+ * in 0..SGL_GLUT_MAX_COORD; *s moves past them. False when there are none or the value is
+ * larger (strtol saturates on overflow, so 4294967297 is too large, not 1). */
+static bool geometry_number(const char **s, long *v)
+{
+    if (**s < '0' || **s > '9')
+        return false;
+    char *end;
+    *v = strtol(*s, &end, 10);
+    *s = end;
+    return *v <= SGL_GLUT_MAX_COORD;
+}
+
 /* -geometry [=][WxH][{+-}X{+-}Y], as X11's geometry strings; a negative offset counts from the
- * right or bottom edge of the screen. Returns false on a malformed string. */
+ * right or bottom edge of the screen. Returns false on a malformed or out-of-range string. */
 static bool parse_geometry(const char *s, int *w, int *h, int *x, int *y, bool *xneg, bool *yneg,
                            bool *has_size, bool *has_pos)
 {
-    char *end;
+    long lw, lh, lx, ly;
     *has_size = *has_pos = false;
     if (*s == '=')
         s++;
     if (*s >= '0' && *s <= '9') {
-        long lw = strtol(s, &end, 10);
-        if (*end != 'x' && *end != 'X')
+        if (!geometry_number(&s, &lw) || (*s != 'x' && *s != 'X'))
             return false;
-        s = end + 1;
-        long lh = strtol(s, &end, 10);
-        if (end == s || lw <= 0 || lh <= 0 || lw > 100000 || lh > 100000)
+        s++;
+        if (!geometry_number(&s, &lh) || lw == 0 || lh == 0)
             return false;
         *w = (int)lw;
         *h = (int)lh;
         *has_size = true;
-        s = end;
     }
     if (*s == '+' || *s == '-') {
-        *xneg = *s == '-';
-        long lx = strtol(s + 1, &end, 10);
-        if (end == s + 1 || (*end != '+' && *end != '-') || lx > 100000)
+        *xneg = *s++ == '-';
+        if (!geometry_number(&s, &lx) || (*s != '+' && *s != '-'))
             return false;
-        s = end;
-        *yneg = *s == '-';
-        long ly = strtol(s + 1, &end, 10);
-        if (end == s + 1 || ly > 100000)
+        *yneg = *s++ == '-';
+        if (!geometry_number(&s, &ly))
             return false;
         *x = (int)lx;
         *y = (int)ly;
         *has_pos = true;
-        s = end;
     }
     return *s == '\0';
 }

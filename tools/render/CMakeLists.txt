@@ -3,12 +3,14 @@
 # only the OSMesa and GL 1.x API, so the same source links to Mesa (softgl-render-mesa).
 # Added from the top level only when libpng is found.
 # The showcase's sources. softgl-glut's 8x13 glyph tables (generated from public-domain X11
-# fonts) and its shapes (the teapot: plain GL 1.x calls, no GLUT state) are compiled in, so the
-# program needs nothing but an OSMesa library and libpng: the same sources link to Mesa.
+# fonts), its shapes (the teapot: plain GL 1.x calls, no GLUT state) and its safe output files
+# (glut_output.c, libc only) are compiled in, so the program needs nothing but an OSMesa library
+# and libpng: the same sources link to Mesa.
 set(RENDER_SHOWCASE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/main.c
   ${CMAKE_CURRENT_SOURCE_DIR}/options.c
   ${CMAKE_CURRENT_SOURCE_DIR}/image.c
+  ${PROJECT_SOURCE_DIR}/src/glut/glut_output.c
   ${CMAKE_CURRENT_SOURCE_DIR}/text.c
   ${CMAKE_CURRENT_SOURCE_DIR}/showcase.c
   ${PROJECT_SOURCE_DIR}/src/glut/glut_font_data.c

@@ -1,13 +1,13 @@
-/* image.c - PNG (libpng) and PPM output of a rendered buffer through a temporary file. */
-#define _POSIX_C_SOURCE 200809L
+/* image.c - PNG (libpng) and PPM output of a rendered buffer, through glut_output.c's safe
+ * output file. */
 #include "image.h"
+#include "glut_output.h"
 
 #include <errno.h>
 #include <png.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 static int ends_with(const char *s, const char *suffix)
 {
@@ -20,9 +20,26 @@ static int ends_with(const char *s, const char *suffix)
     return 1;
 }
 
+/* libpng's error callback: keeps the message for write_png's one line instead of libpng's own
+ * "libpng error: ..." line on stderr, and leaves through the setjmp as libpng requires. */
+static void png_error_to_caller(png_structp png, png_const_charp msg)
+{
+    const char *volatile *slot = png_get_error_ptr(png);
+    *slot = msg;
+    png_longjmp(png, 1);
+}
+
+static void png_warning_ignored(png_structp png, png_const_charp msg)
+{
+    (void)png, (void)msg; /* nothing in a write of plain RGBA rows warns */
+}
+
 static int write_png(FILE *f, const char *path, const unsigned char *rgba, int w, int h)
 {
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    /* volatile: set by the error callback after setjmp and read after the longjmp back */
+    const char *volatile png_message = "libpng error";
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, (png_voidp)&png_message,
+                                              png_error_to_caller, png_warning_ignored);
     png_infop info = png ? png_create_info_struct(png) : NULL;
     if (!png || !info) {
         fprintf(stderr, "%s: cannot write PNG: out of memory\n", path);
@@ -30,7 +47,7 @@ static int write_png(FILE *f, const char *path, const unsigned char *rgba, int w
         return 1;
     }
     if (setjmp(png_jmpbuf(png))) {
-        fprintf(stderr, "%s: cannot write PNG: %s\n", path, errno ? strerror(errno) : "libpng error");
+        fprintf(stderr, "%s: cannot write PNG: %s\n", path, errno ? strerror(errno) : png_message);
         png_destroy_write_struct(&png, &info);
         return 1;
     }
@@ -64,34 +81,25 @@ static int write_ppm(FILE *f, const unsigned char *rgba, int w, int h)
 
 int render_write_image(const char *path, const unsigned char *rgba, int w, int h)
 {
-    size_t n = strlen(path) + 16;
-    char *tmp = malloc(n);
-    if (!tmp) {
-        fprintf(stderr, "%s: out of memory\n", path);
-        return 1;
-    }
-    /* The temporary file is in the same directory as path, so rename() cannot cross devices. */
-    snprintf(tmp, n, "%s.tmp%ld", path, (long)getpid());
-    FILE *f = fopen(tmp, "wb");
-    if (!f) {
-        fprintf(stderr, "%s: cannot create %s: %s\n", path, tmp, strerror(errno));
-        free(tmp);
+    /* glut_output.c picks how: a random temporary renamed over a regular or missing file, in
+     * place for a device or FIFO, a refusal for a directory */
+    sgl_glut_output out;
+    if (sgl_glut_output_open(&out, path) != 0) {
+        fprintf(stderr, "%s: %s\n", path, out.error);
         return 1;
     }
     errno = 0;
-    int rc = ends_with(path, ".ppm") ? write_ppm(f, rgba, w, h) : write_png(f, path, rgba, w, h);
-    if (fclose(f) != 0 && rc == 0) {
-        fprintf(stderr, "%s: cannot write: %s\n", path, strerror(errno));
-        rc = 1;
-    } else if (rc != 0 && ends_with(path, ".ppm")) {
-        fprintf(stderr, "%s: cannot write PPM: %s\n", path, errno ? strerror(errno) : "error");
+    int ppm = ends_with(path, ".ppm");
+    int rc = ppm ? write_ppm(out.file, rgba, w, h) : write_png(out.file, path, rgba, w, h);
+    if (rc != 0) {
+        if (ppm) /* write_png names the problem itself */
+            fprintf(stderr, "%s: cannot write PPM: %s\n", path, errno ? strerror(errno) : "error");
+        sgl_glut_output_discard(&out);
+        return 1;
     }
-    if (rc == 0 && rename(tmp, path) != 0) {
-        fprintf(stderr, "%s: cannot rename %s over it: %s\n", path, tmp, strerror(errno));
-        rc = 1;
+    if (sgl_glut_output_commit(&out) != 0) {
+        fprintf(stderr, "%s: %s\n", path, out.error);
+        return 1;
     }
-    if (rc != 0)
-        remove(tmp);
-    free(tmp);
-    return rc;
+    return 0;
 }

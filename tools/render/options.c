@@ -75,26 +75,62 @@ static int parse_floats(const char *s, float *v, int n_min, int n_max)
     return n >= n_min ? n : -1;
 }
 
+/* Reads a decimal integer at *s (an optional sign, then digits; no blanks) and moves *s past
+ * it. A value beyond long saturates to LONG_MIN or LONG_MAX (strtol's ERANGE), which every
+ * caller's range check rejects, so an overflowing number is reported as out of range rather
+ * than wrapped (sscanf's %d took 4294967297 for 1). Returns -1 when no number is there. */
+static int read_long(const char **s, long *v)
+{
+    const char *p = *s;
+    const char *digits = (*p == '-' || *p == '+') ? p + 1 : p;
+    if (*digits < '0' || *digits > '9')
+        return -1;
+    char *end;
+    *v = strtol(p, &end, 10);
+    *s = end;
+    return 0;
+}
+
 static int parse_int(const char *s, long lo, long hi, int *out)
 {
-    char *end;
-    errno = 0;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end || errno || v < lo || v > hi)
+    long v;
+    if (read_long(&s, &v) < 0 || *s || v < lo || v > hi)
         return -1;
     *out = (int)v;
     return 0;
+}
+
+/* Two integers separated by one of the characters in seps ("800x600", "3:7"); the caller checks
+ * the range of the longs before narrowing them. Returns -1 on any other shape. */
+static int parse_pair(const char *s, const char *seps, long *a, long *b)
+{
+    if (read_long(&s, a) < 0 || !*s || !strchr(seps, *s))
+        return -1;
+    s++;
+    if (read_long(&s, b) < 0 || *s)
+        return -1;
+    return 0;
+}
+
+static int hex_digit(char c)
+{
+    return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10
+         : c >= 'A' && c <= 'F' ? c - 'A' + 10 : -1;
 }
 
 static int parse_color(const char *s, float c[4])
 {
     c[3] = 1;
     if (s[0] == '#') {
-        unsigned r, g, b;
-        int len = 0;
-        if (strlen(s) != 7 || sscanf(s + 1, "%2x%2x%2x%n", &r, &g, &b, &len) != 3 || len != 6)
+        /* exactly six hex digits: sscanf's %2x also took a sign ("#-1-1-1") and blanks */
+        if (strlen(s) != 7)
             return -1;
-        c[0] = r / 255.0f, c[1] = g / 255.0f, c[2] = b / 255.0f;
+        for (int k = 0; k < 3; k++) {
+            int hi = hex_digit(s[1 + 2 * k]), lo = hex_digit(s[2 + 2 * k]);
+            if (hi < 0 || lo < 0)
+                return -1;
+            c[k] = (float)(hi * 16 + lo) / 255.0f;
+        }
         return 0;
     }
     int n = parse_floats(s, c, 3, 4);
@@ -179,14 +215,12 @@ int render_parse_options(struct render_opts *o, int argc, char **argv)
                 return bad(prog, name, "''", "empty file name");
             o->output = val;
         } else if (!strcmp(name, "--size")) {
-            char x;
-            int w, h, len = 0;
-            if (sscanf(val, "%d%c%d%n", &w, &x, &h, &len) != 3 || (x != 'x' && x != 'X') ||
-                val[len] != '\0')
+            long w, h;
+            if (parse_pair(val, "xX", &w, &h) < 0)
                 return bad(prog, name, val, "expected WIDTHxHEIGHT, e.g. 800x600");
             if (w < 1 || h < 1 || w > RENDER_MAX_SIZE || h > RENDER_MAX_SIZE)
                 return bad(prog, name, val, "each side must be 1..16384 pixels");
-            o->width = w, o->height = h;
+            o->width = (int)w, o->height = (int)h;
         } else if (!strcmp(name, "--shading")) {
             static const char *const modes[] = {"wire", "hidden-line", "flat", "smooth", "phong"};
             int found = -1;
@@ -238,14 +272,16 @@ int render_parse_options(struct render_opts *o, int argc, char **argv)
         } else if (!strcmp(name, "-v")) {
             o->verbose = 1;
         } else if (!strcmp(name, "--frames")) {
-            if (parse_int(val, 1, 100000, &o->frames) < 0)
+            if (parse_int(val, 1, RENDER_MAX_FRAMES, &o->frames) < 0)
                 return bad(prog, name, val, "expected a frame count in 1..100000");
         } else if (!strcmp(name, "--frame-range")) {
-            int a0, b0, len = 0;
-            if (sscanf(val, "%d:%d%n", &a0, &b0, &len) != 2 || val[len] != '\0' || a0 < 0 ||
-                b0 < a0)
+            long a0, b0;
+            if (parse_pair(val, ":", &a0, &b0) < 0 || a0 < 0 || b0 < a0)
                 return bad(prog, name, val, "expected A:B with 0 <= A <= B");
-            o->frame_first = a0, o->frame_last = b0;
+            /* frames are numbered below RENDER_MAX_FRAMES, so B fits an int once checked */
+            if (b0 >= RENDER_MAX_FRAMES)
+                return bad(prog, name, val, "frame numbers are 0..99999");
+            o->frame_first = (int)a0, o->frame_last = (int)b0;
         } else if (!strcmp(name, "--threads")) {
             if (parse_int(val, 1, 1024, &o->threads) < 0)
                 return bad(prog, name, val, "expected a thread count in 1..1024");

@@ -6,6 +6,8 @@
 
 #define RENDER_MAX_LIGHTS 8   /* GL 1.x guarantees GL_LIGHT0..GL_LIGHT7 */
 #define RENDER_MAX_SIZE 16384 /* pixels per side; beyond this the buffer alone is > 1 GiB */
+/* --frames N: at most this many; at 60 frames a second, a turntable of nearly half an hour */
+#define RENDER_MAX_FRAMES 100000
 
 enum render_shading { RENDER_WIRE, RENDER_HIDDEN_LINE, RENDER_FLAT, RENDER_SMOOTH, RENDER_PHONG };
 enum render_projection { RENDER_PERSPECTIVE, RENDER_ORTHO };

@@ -24,9 +24,11 @@ add_executable(softgl-view
   ${VIEW_RENDER_DIR}/model.c
   ${VIEW_RENDER_DIR}/image_load.c
   ${VIEW_RENDER_DIR}/image.c
+  ${PROJECT_SOURCE_DIR}/src/glut/glut_output.c
   ${VIEW_RENDER_DIR}/options.c)
 # softgl's GL headers before any system ones
-target_include_directories(softgl-view BEFORE PRIVATE ${SOFTGL_INCLUDE_DIR} ${VIEW_RENDER_DIR})
+target_include_directories(softgl-view BEFORE PRIVATE ${SOFTGL_INCLUDE_DIR} ${VIEW_RENDER_DIR}
+                           ${PROJECT_SOURCE_DIR}/src/glut)
 # softgl_glut brings softgl
 target_link_libraries(softgl-view PRIVATE softgl_glut assimp::assimp PNG::PNG m)
 if(JPEG_FOUND)

@@ -2,7 +2,7 @@
  * drawn by tools/render/model.c, the code behind softgl-render's images, from one struct
  * model_view that the mouse and the keys change; a status line at the bottom left names the
  * mode and the frame time, and g (or F12) saves the window as a PNG file. */
-/* clock_gettime (POSIX 2008), hidden by -std=c11 otherwise */
+/* clock_gettime, lstat (POSIX 2008), hidden by -std=c11 otherwise */
 #define _POSIX_C_SOURCE 200809L
 
 #include "image.h"
@@ -14,8 +14,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
-#include <unistd.h>
 
 #define DEFAULT_WIDTH 800
 #define DEFAULT_HEIGHT 600
@@ -253,14 +253,17 @@ static void draw_status(const char *text, int w, int h)
 }
 
 /* Saves the frame just drawn (back buffer, status line included) as softgl-view-NNN.png in the
- * current directory, NNN the first number not in use, and prints the name on stdout. */
+ * current directory, NNN the first number not in use, and prints the name on stdout. A name is
+ * in use when anything is there, a dangling symbolic link included (lstat, not access, which
+ * follows links); render_write_image then never writes through a link or over a device. */
 static void save_screenshot(int w, int h)
 {
     char name[32];
     int k;
+    struct stat st;
     for (k = 1; k <= MAX_SCREENSHOTS; k++) {
         snprintf(name, sizeof name, "softgl-view-%03d.png", k);
-        if (access(name, F_OK) != 0)
+        if (lstat(name, &st) != 0)
             break;
     }
     if (k > MAX_SCREENSHOTS) {
