@@ -2,7 +2,7 @@
  * (softgl-render's writer, tools/render/image.c). */
 #include "example.h"
 
-#include "image.h" /* tools/render: PNG output through a temporary file */
+#include "image.h" /* tools/render: PNG output, never through a planted link or over a device */
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -65,12 +65,28 @@ void ex_perspective(double fovy, double aspect, double znear, double zfar)
     glFrustum(-r, r, -t, t, znear, zfar);
 }
 
+/* "WIDTHxHEIGHT", each side 1..8192 (w at least min_w) pixels. strtol, not sscanf's %d, so an
+ * overflowing side (4294967297) saturates and is refused instead of wrapping to 1. */
+static int parse_size(const char *s, int min_w, int *w, int *h)
+{
+    char *end;
+    if (*s < '0' || *s > '9')
+        return -1;
+    long lw = strtol(s, &end, 10);
+    if (*end != 'x' || end[1] < '0' || end[1] > '9')
+        return -1;
+    long lh = strtol(end + 1, &end, 10);
+    if (*end || lw < min_w || lh < 1 || lw > 8192 || lh > 8192)
+        return -1;
+    *w = (int)lw, *h = (int)lh;
+    return 0;
+}
+
 int example_run(const example *ex, int argc, char **argv)
 {
     const char *out = argc > 1 ? argv[1] : ex->default_output;
     int w = ex->width, h = ex->height;
-    if (argc > 3 || (argc > 2 && (sscanf(argv[2], "%dx%d", &w, &h) != 2 || w < ex->min_width ||
-                                  h < 1 || w > 8192 || h > 8192))) {
+    if (argc > 3 || (argc > 2 && parse_size(argv[2], ex->min_width, &w, &h) < 0)) {
         fprintf(stderr, "usage: %s [OUTPUT.png] [WIDTHxHEIGHT]\n", argv[0]);
         return 2;
     }

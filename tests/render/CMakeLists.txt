@@ -78,10 +78,11 @@ if(TARGET imgcmp)
   set_tests_properties(render.readme_image PROPERTIES LABELS render TIMEOUT 300)
 endif()
 
-# The command line: turntable splits, --passes, --shadows, usage and output errors, -v, and the
-# man page covering every option of --help.
-foreach(case turntable_split passes shadows usage_errors bad_output verbose help_and_man
-             progress)
+# The command line: turntable splits, --passes, --shadows, usage and output errors, planted
+# links, FIFOs, devices and directories as output, the output's mode, -v, and the man page
+# covering every option of --help.
+foreach(case turntable_split passes shadows usage_errors bad_output planted_links
+             special_outputs output_mode verbose help_and_man progress)
   add_test(NAME render.cli.${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.py
                    $<TARGET_FILE:softgl-render> ${ASSIMP_MODELS_DIR}

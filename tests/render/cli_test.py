@@ -11,6 +11,14 @@
   shadows          --shadows changes the image, and only by darkening or adding the floor
   usage_errors     bad options and values exit 2 with one message and write nothing
   bad_output       an output file that cannot be written exits 1 naming it, leaving nothing
+  planted_links    a symbolic link planted at the old predictable temporary name PATH.tmp<pid>
+                   is not followed (its target unchanged) and nothing but PATH appears; a link
+                   at PATH itself is written through (kept), a dangling one refused
+  special_outputs  -o a FIFO streams the PNG and stays a FIFO; a character device (/dev/null,
+                   and as root a /dev/full node made here) is written in place, never replaced,
+                   a full one exits 1 with the reason; a directory exits 1 with one line
+  output_mode      a new image's mode is 0666 less the umask; a replaced one keeps its mode
+                   and is a new file (a hard link to the old one keeps the old contents)
   verbose          -v reports triangles and times on stderr
   help_and_man     --help exits 0; every option it lists is documented in the man page
   progress         --frames on a terminal (a pty) draws a progress bar ending at N/N; with
@@ -19,9 +27,12 @@ Exit 0 pass, 1 fail, 77 skip (assimp-testmodels missing)."""
 import os
 import pty
 import re
+import stat
 import subprocess
 import sys
 import tempfile
+import threading
+import time
 import zlib
 
 TIMEOUT = 300
@@ -157,7 +168,17 @@ def case_shadows(render, model, tmp):
 
 
 def case_usage_errors(render, model, tmp):
+    # overflowing numbers: sscanf's %d wrapped 4294967297 to 1 and rendered 1x1
+    overflow = [["--size", "4294967297x1"], ["--size", "1x4294967297"],
+                ["--size", "99999999999999999999x1"], ["--size", "-4294967295x1"]]
+    for args in overflow:
+        rc, out, err = run(render, model, *args, "-o", os.path.join(tmp, "x.png"), cwd=tmp)
+        if rc != 2 or "each side must be 1..16384 pixels" not in err or files(tmp):
+            return f"{args}: exit {rc}, stderr {err.strip()!r}, files {files(tmp)}; expected 2 and the range error"
     bad = [["--size", "0x5"], ["--size", "20000x20000"], ["--size", "800"], ["--shading", "gouraud"],
+           ["--frames", "4", "--frame-range", "0:4294967296"], ["--frames", "4294967297"],
+           ["--frames", "4", "--frame-range", "4294967296:4294967297"], ["--size", "8x8x"],
+           ["--threads", "4294967297"], ["--background", "#-1-1-1"], ["--background", "# 1 2 3"],
            ["--threads", "2"], ["--threads", "0"], ["--passes", "--shading", "wire"],
            ["--frame-range", "1:2"], ["--frames", "4", "--frame-range", "2:9"], ["--view", "10"],
            ["--light", "0,0,0,0"], ["--light", "1,2"], ["--fov", "180"], ["--background", "#12"],
@@ -185,6 +206,130 @@ def case_bad_output(render, model, tmp):
     if rc != 2:
         return f"--showcase nosuchsheet exited {rc}, expected 2"
     if files(tmp):
+        return f"left behind: {files(tmp)}"
+    return None
+
+
+def run_planting(render, args, plant, cwd):
+    """Runs render with args; plant(pid) is called in the child just before exec, so it knows
+    the pid the program will have (and so the old PATH.tmp<pid> temporary name)."""
+    p = subprocess.run([render, *args], capture_output=True, text=True, timeout=TIMEOUT, cwd=cwd,
+                       preexec_fn=lambda: plant(os.getpid()))
+    return p.returncode, p.stdout, p.stderr
+
+
+def case_planted_links(render, model, tmp):
+    victim = os.path.join(tmp, "victim.txt")
+    with open(victim, "w") as f:
+        f.write("precious\n")
+    out = os.path.join(tmp, "out.png")
+
+    def plant(pid):  # runs in the child: what it does to Python objects stays there
+        os.symlink(victim, f"{out}.tmp{pid}")
+
+    for args in ([model, "--size", "32x24"], ["--showcase", "diffuse"]):
+        rc, _, err = run_planting(render, [*args, "-o", out], plant, tmp)
+        if rc:
+            return f"{args}: exit {rc}: {err}"
+        if open(victim, "rb").read() != b"precious\n":
+            return f"{args}: the link planted at the old temporary name was followed: {victim} overwritten"
+        if os.path.islink(out) or read_png(out)[0] < 1:
+            return f"{args}: {out} is not the PNG written"
+    names = {os.path.basename(p) for p in os.listdir(tmp)}
+    links = {n for n in names if n.startswith("out.png.tmp")}
+    if names - links != {"out.png", "victim.txt"} or len(links) != 2 or \
+            not all(os.path.islink(os.path.join(tmp, n)) for n in links):
+        return f"files after the runs: {sorted(names)}; expected out.png, victim.txt and the 2 planted links"
+    print(f"links planted at {len(links)} old temporary names untouched, only out.png written")
+    for n in links:
+        os.remove(os.path.join(tmp, n))
+    # a link at PATH itself is the user's name for the file: written through, and kept
+    os.remove(out)
+    os.symlink("victim.txt", out)
+    rc, _, err = run(render, model, "--size", "32x24", "-o", out, cwd=tmp)
+    if rc or not os.path.islink(out) or read_png(victim)[:2] != (32, 24):
+        return f"-o a link to a file: exit {rc} {err!r}; expected the image written through the link"
+    # a dangling link is not followed to create its target
+    dangling = os.path.join(tmp, "dangling.png")
+    os.symlink("nowhere.png", dangling)
+    rc, _, err = run(render, model, "--size", "32x24", "-o", dangling, cwd=tmp)
+    lines = err.strip().splitlines()
+    if rc != 1 or len(lines) != 1 or dangling not in lines[0] or os.path.exists(os.path.join(tmp, "nowhere.png")):
+        return f"-o a dangling link: exit {rc}, stderr {err!r}; expected 1, one line, nothing created"
+    if sorted(os.listdir(tmp)) != ["dangling.png", "out.png", "victim.txt"]:
+        return f"left behind: {files(tmp)}"
+    return None
+
+
+def case_special_outputs(render, model, tmp):
+    # a FIFO: read by a thread while softgl-render writes it
+    fifo = os.path.join(tmp, "fifo")
+    os.mkfifo(fifo)
+    got = []
+    # daemon: if the FIFO is never opened for writing (replaced by a file instead), the reader
+    # stays blocked in open() and must not keep the test from ending
+    reader = threading.Thread(target=lambda: got.append(open(fifo, "rb").read()), daemon=True)
+    reader.start()
+    rc, _, err = run(render, model, "--size", "32x24", "-o", fifo, cwd=tmp)
+    reader.join(10)  # softgl-render has exited: its end of the FIFO is closed
+    if rc or not got or got[0][:8] != b"\x89PNG\r\n\x1a\n" or not stat.S_ISFIFO(os.lstat(fifo).st_mode):
+        return f"-o FIFO: exit {rc} {err!r}, read {len(got[0]) if got else 0} bytes; expected a PNG through the FIFO, still a FIFO"
+    print(f"FIFO: {len(got[0])} bytes of PNG, still a FIFO")
+    # character devices: /dev/null, and as root nodes of our own (the null and full devices,
+    # major 1 minor 3 and 7) that a rename would replace without anyone noticing
+    devices = [("/dev/null", 0)]
+    if os.geteuid() == 0:
+        for name, minor, want in (("null", 3, 0), ("full", 7, 1)):
+            path = os.path.join(tmp, name)
+            os.mknod(path, 0o666 | stat.S_IFCHR, os.makedev(1, minor))
+            devices.append((path, want))
+    for dev, want in devices:
+        before = os.lstat(dev)
+        rc, _, err = run(render, model, "--size", "32x24", "-o", dev, cwd=tmp)
+        after = os.lstat(dev)
+        if not stat.S_ISCHR(after.st_mode) or after.st_rdev != before.st_rdev or after.st_ino != before.st_ino:
+            return f"-o {dev}: the device node was replaced"
+        lines = err.strip().splitlines()
+        if rc != want or (want and (len(lines) != 1 or dev not in lines[0] or "No space" not in lines[0])):
+            return f"-o {dev}: exit {rc}, stderr {err!r}; expected {want}" + (" and one line saying why" if want else "")
+    print(f"devices written in place, never replaced: {', '.join(d for d, _ in devices)}")
+    # a directory: refused with one line, left alone
+    d = os.path.join(tmp, "dir")
+    os.mkdir(d)
+    rc, _, err = run(render, model, "--size", "32x24", "-o", d, cwd=tmp)
+    lines = err.strip().splitlines()
+    if rc != 1 or len(lines) != 1 or d not in lines[0] or "directory" not in lines[0] or os.listdir(d):
+        return f"-o a directory: exit {rc}, stderr {err!r}; expected 1 and one line saying it is a directory"
+    left = sorted(set(os.listdir(tmp)) - {"fifo", "null", "full", "dir"})
+    if left:
+        return f"left behind: {left}"
+    return None
+
+
+def case_output_mode(render, model, tmp):
+    old = os.umask(0o027)
+    try:
+        new = os.path.join(tmp, "new.png")
+        rc, _, err = run(render, model, "--size", "32x24", "-o", new, cwd=tmp)
+        mode = stat.S_IMODE(os.stat(new).st_mode) if not rc else None
+        if rc or mode != 0o640:
+            return f"new file under umask 027: exit {rc} {err!r}, mode {mode and oct(mode)}; expected 0o640"
+        os.umask(0o022)
+        kept = os.path.join(tmp, "kept.png")
+        with open(kept, "w") as f:
+            f.write("old contents\n")
+        os.chmod(kept, 0o600)
+        os.link(kept, os.path.join(tmp, "hardlink"))
+        rc, _, err = run(render, model, "--size", "32x24", "-o", kept, cwd=tmp)
+        mode = stat.S_IMODE(os.stat(kept).st_mode)
+        if rc or mode != 0o600 or read_png(kept)[:2] != (32, 24):
+            return f"replacing a 0600 file: exit {rc} {err!r}, mode {oct(mode)}; expected the image, mode kept"
+        if open(os.path.join(tmp, "hardlink"), "rb").read() != b"old contents\n":
+            return "the old file was rewritten in place, not replaced by a new one"
+    finally:
+        os.umask(old)
+    print("new file 0640 under umask 027; a replaced 0600 file keeps 0600")
+    if files(tmp) != ["hardlink", "kept.png", "new.png"]:
         return f"left behind: {files(tmp)}"
     return None
 
