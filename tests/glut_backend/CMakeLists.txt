@@ -46,6 +46,11 @@ set(work ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME glut_backend.headless COMMAND sh ${dir}/headless_test.sh $<TARGET_FILE:glut_demo>
          $<TARGET_FILE:glut_args> $<TARGET_FILE:glut_pngtool> ${dir} ${work}/headless
          $<TARGET_FILE:glut_state>)
+# frame files (replaced by new files, umask, FIFO, directory, device node, planted links) and
+# hostile SOFTGL_GLUT_OUTPUT, SOFTGL_GLUT_KEYS and -geometry values
+add_test(NAME glut_backend.headless_output COMMAND sh ${dir}/headless_output_test.sh
+         $<TARGET_FILE:glut_demo> $<TARGET_FILE:glut_args> $<TARGET_FILE:glut_pngtool>
+         ${work}/headless_output)
 add_test(NAME glut_backend.misuse COMMAND sh ${dir}/misuse_test.sh $<TARGET_FILE:glut_bad> ${work}/misuse)
 if(SOFTGL_GLUT_HAVE_X11)
   add_test(NAME glut_backend.x11 COMMAND sh ${dir}/x11_test.sh $<TARGET_FILE:glut_demo>
@@ -65,9 +70,9 @@ add_test(NAME glut_backend.args COMMAND sh ${dir}/compare_test.sh $<TARGET_FILE:
          "${freeglut_argsprog}" ${work}/args -geometry 200x100+10+20 foo -iconic -display
          @DISPLAY@ bar -gldebug -direct -sync)
 add_test(NAME glut_backend.font_data COMMAND sh ${dir}/font_data_test.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(glut_backend.headless glut_backend.misuse glut_backend.fonts
-                     glut_backend.font_data glut_backend.headers glut_backend.modes
-                     glut_backend.args PROPERTIES
+set_tests_properties(glut_backend.headless glut_backend.headless_output glut_backend.misuse
+                     glut_backend.fonts glut_backend.font_data glut_backend.headers
+                     glut_backend.modes glut_backend.args PROPERTIES
                      LABELS glut_backend SKIP_RETURN_CODE 77 TIMEOUT 120)
 if(NOT SOFTGL_SANITIZE) # the program is built by plain cc, without the sanitizer runtime
   add_test(NAME glut_backend.package COMMAND sh ${dir}/package_test.sh ${CMAKE_BINARY_DIR} ${dir}
