@@ -105,8 +105,8 @@ int example_run(const example *ex, int argc, char **argv)
         rc = render_write_image(out, buf, w, h);
     }
     if (rc == 0)
-        printf("wrote %s (%dx%d): %s, rendered by %s\n", out, w, h, ex->what,
-               (const char *)glGetString(GL_RENDERER));
+        fprintf(render_note_stream(out), "wrote %s (%dx%d): %s, rendered by %s\n", out, w, h,
+                ex->what, (const char *)glGetString(GL_RENDERER));
     OSMesaDestroyContext(ctx);
     free(buf);
     return rc;

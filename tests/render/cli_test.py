@@ -275,6 +275,12 @@ def case_special_outputs(render, model, tmp):
     if rc or not got or got[0][:8] != b"\x89PNG\r\n\x1a\n" or not stat.S_ISFIFO(os.lstat(fifo).st_mode):
         return f"-o FIFO: exit {rc} {err!r}, read {len(got[0]) if got else 0} bytes; expected a PNG through the FIFO, still a FIFO"
     print(f"FIFO: {len(got[0])} bytes of PNG, still a FIFO")
+    # -o /dev/stdout into a pipe: the PNG alone on stdout (the showcase's "wrote" line goes to
+    # stderr then), for the showcase and a model
+    for args in (["--showcase", "diffuse"], [model, "--size", "32x24"]):
+        p = subprocess.run([render, *args, "-o", "/dev/stdout"], capture_output=True, timeout=TIMEOUT, cwd=tmp)
+        if p.returncode or p.stdout[:8] != b"\x89PNG\r\n\x1a\n" or not p.stdout.endswith(b"IEND\xaeB`\x82"):
+            return f"{args} -o /dev/stdout: exit {p.returncode}, stdout {p.stdout[:8]!r}...{p.stdout[-16:]!r}; expected one PNG and nothing else"
     # character devices: /dev/null, and as root nodes of our own (the null and full devices,
     # major 1 minor 3 and 7) that a rename would replace without anyone noticing
     devices = [("/dev/null", 0)]

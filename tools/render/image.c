@@ -1,5 +1,7 @@
 /* image.c - PNG (libpng) and PPM output of a rendered buffer, through glut_output.c's safe
  * output file. */
+/* stat, fstat: POSIX beside C11 */
+#define _POSIX_C_SOURCE 200809L
 #include "image.h"
 #include "glut_output.h"
 
@@ -8,6 +10,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 static int ends_with(const char *s, const char *suffix)
 {
@@ -102,4 +106,13 @@ int render_write_image(const char *path, const unsigned char *rgba, int w, int h
         return 1;
     }
     return 0;
+}
+
+FILE *render_note_stream(const char *path)
+{
+    struct stat file, out;
+    if (stat(path, &file) == 0 && fstat(STDOUT_FILENO, &out) == 0 && file.st_dev == out.st_dev &&
+        file.st_ino == out.st_ino)
+        return stderr;
+    return stdout;
 }

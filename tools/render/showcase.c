@@ -578,9 +578,9 @@ int showcase_run(const struct render_opts *o)
         fprintf(stderr, "softgl-render: warning: GL error 0x%04x while drawing the showcase\n", err);
     int rc = render_write_image(out, buf, w, h);
     if (rc == 0)
-        printf("wrote %s (%dx%d): %s, rendered by %s\n", out, w, h,
-               only ? only->title : "the shading lecture's figures",
-               (const char *)glGetString(GL_RENDERER));
+        fprintf(render_note_stream(out), "wrote %s (%dx%d): %s, rendered by %s\n", out, w, h,
+                only ? only->title : "the shading lecture's figures",
+                (const char *)glGetString(GL_RENDERER));
     glDeleteTextures(1, &checker_tex);
     OSMesaDestroyContext(ctx);
     free(buf);
