@@ -2,11 +2,15 @@
  * files built here in every variant it reads, checked pixel by pixel against the pattern they
  * encode; truncated, corrupted and randomly mutated files must fail with SGL_IMAGE_BAD or
  * SGL_IMAGE_UNSUPPORTED (the suite also runs it under ASan/UBSan); PNG and JPEG must still
- * decode.
+ * decode, every variant of PNG as libpng's simplified reader decodes it; headers claiming sizes
+ * over the limits (decompression bombs) are refused at once.
  *
  *     image_load_test [SCRATCH_DIR]
  * SCRATCH_DIR, when given, is where the sgl_image_load (file) cases write their files.
  * Prints a summary count of checks; exit 0 pass, 1 on any failure. */
+/* clock_gettime and setrlimit (POSIX), hidden by -std=c11 otherwise */
+#define _POSIX_C_SOURCE 200809L
+
 #include "image_load.h"
 
 #include <png.h>
@@ -14,6 +18,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
+#include <time.h>
 
 #ifdef RENDER_HAVE_JPEG
 #include <jpeglib.h>
@@ -1057,6 +1063,349 @@ static void test_png_jpeg_other(void)
                     SGL_IMAGE_UNSUPPORTED, -1);
 }
 
+/* ---- Size limits: a header's size is checked before anything is allocated for it ---- */
+
+static double seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+/* A decode that must fail as bad data, saying `why` (a substring of the reason), within a
+ * second: the refusals below take microseconds, a decoder that believed the header would
+ * take seconds to minutes and gigabytes. */
+static void check_refused(const char *name, const unsigned char *d, size_t n, const char *why)
+{
+    struct sgl_image img;
+    char err[256] = "", detail[512];
+    double t = seconds();
+    int rc = sgl_image_decode(d, n, &img, err, sizeof err);
+    t = seconds() - t;
+    snprintf(detail, sizeof detail, "status %s (%s) after %.3f s, expected BAD saying \"%s\"",
+             status_name(rc), err, t, why);
+    check(rc == SGL_IMAGE_BAD && strstr(err, why) && !img.rgba && t < 1.0, name, detail);
+    if (rc == SGL_IMAGE_OK)
+        sgl_image_free(&img);
+}
+
+/* Overwrites the first PNG chunk's (IHDR's) width and height and fixes its CRC. */
+static void png_set_size(struct buf *b, uint32_t w, uint32_t h)
+{
+    for (int i = 0; i < 4; i++) {
+        b->d[16 + i] = (unsigned char)(w >> (24 - 8 * i));
+        b->d[20 + i] = (unsigned char)(h >> (24 - 8 * i));
+    }
+    uint32_t crc = 0xffffffffu; /* PNG's CRC-32 (ISO 3309) over the type and data, bitwise */
+    for (int i = 12; i < 29; i++) {
+        crc ^= b->d[i];
+        for (int k = 0; k < 8; k++)
+            crc = crc >> 1 ^ (crc & 1 ? 0xedb88320u : 0);
+    }
+    crc ^= 0xffffffffu;
+    for (int i = 0; i < 4; i++)
+        b->d[29 + i] = (unsigned char)(crc >> (24 - 8 * i));
+}
+
+/* PNG writing through libpng's full API, for what the simplified writer cannot make: palettes
+ * with tRNS, low bit depths, Adam7 interlacing. */
+static void png_put(png_structp png, png_bytep d, png_size_t n)
+{
+    struct buf *b = png_get_io_ptr(png);
+    for (png_size_t i = 0; i < n; i++)
+        put8(b, d[i]);
+}
+
+static void png_flush_none(png_structp png)
+{
+    (void)png;
+}
+
+struct png_spec {
+    const char *name;
+    int colour_type, depth, interlace;
+};
+
+/* The pattern (W x H) as a PNG of the given type: palette entries and tRNS from the pattern's
+ * distinct colours, grey from grey_of, low depths from the top bits, 16-bit as v * 257. */
+static int png_build(const struct png_spec *s, struct buf *b)
+{
+    b->n = 0;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!info || setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        return 1;
+    }
+    png_set_write_fn(png, b, png_put, png_flush_none);
+    png_set_IHDR(png, info, W, H, s->depth, s->colour_type, s->interlace,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    if (s->colour_type == PNG_COLOR_TYPE_PALETTE) {
+        png_color pal[W * H];
+        png_byte trns[W * H];
+        for (unsigned i = 0; i < nuniq; i++) {
+            pal[i].red = uniq[i][0];
+            pal[i].green = uniq[i][1];
+            pal[i].blue = uniq[i][2];
+            trns[i] = uniq[i][3];
+        }
+        png_set_PLTE(png, info, pal, (int)nuniq);
+        png_set_tRNS(png, info, trns, (int)nuniq, NULL);
+    }
+    png_write_info(png, info);
+    int chans = s->colour_type == PNG_COLOR_TYPE_RGB_ALPHA ? 4
+                : s->colour_type == PNG_COLOR_TYPE_RGB     ? 3
+                : s->colour_type == PNG_COLOR_TYPE_GRAY_ALPHA ? 2
+                                                             : 1;
+    unsigned char rows[H][W * 4 * 2];
+    png_bytep ptrs[H];
+    for (int y = 0; y < H; y++) {
+        memset(rows[y], 0, sizeof rows[y]);
+        ptrs[y] = rows[y];
+        for (int x = 0; x < W; x++) {
+            const unsigned char *c = pattern[y][x];
+            unsigned v[4] = {c[0], c[1], c[2], c[3]};
+            if (s->colour_type == PNG_COLOR_TYPE_PALETTE)
+                v[0] = uniq_index[y][x];
+            else if (!(s->colour_type & PNG_COLOR_MASK_COLOR))
+                v[0] = grey_of(c), v[1] = c[3];
+            for (int k = 0; k < chans; k++) {
+                unsigned val = v[k];
+                if (s->depth == 16) {
+                    rows[y][2 * (chans * x + k)] = (unsigned char)val;
+                    rows[y][2 * (chans * x + k) + 1] = (unsigned char)val;
+                } else if (s->depth == 8) {
+                    rows[y][chans * x + k] = (unsigned char)val;
+                } else { /* one channel of 1, 2 or 4 bits, most significant first */
+                    unsigned bits = s->colour_type == PNG_COLOR_TYPE_PALETTE
+                                        ? val
+                                        : val >> (8 - s->depth);
+                    unsigned at = (unsigned)x * (unsigned)s->depth;
+                    rows[y][at / 8] |= (unsigned char)(bits << (8 - s->depth - at % 8));
+                }
+            }
+        }
+    }
+    png_write_image(png, ptrs);
+    png_write_end(png, info);
+    png_destroy_write_struct(&png, &info);
+    return 0;
+}
+
+/* Every PNG colour type, depth and interlacing must decode as libpng's simplified reader
+ * (which this decoder replaced) decodes it to 8-bit RGBA; except that a 16-bit file without
+ * gAMA is taken as sRGB like an 8-bit one (the simplified reader took it as linear light and
+ * brightened it), so it must decode as the same image written with 8 bits. */
+static void test_png_variants(void)
+{
+    static const struct png_spec specs[] = {
+        {"PNG RGBA 8", PNG_COLOR_TYPE_RGB_ALPHA, 8, PNG_INTERLACE_NONE},
+        {"PNG RGBA 16", PNG_COLOR_TYPE_RGB_ALPHA, 16, PNG_INTERLACE_NONE},
+        {"PNG RGB 8 Adam7", PNG_COLOR_TYPE_RGB, 8, PNG_INTERLACE_ADAM7},
+        {"PNG RGB 16", PNG_COLOR_TYPE_RGB, 16, PNG_INTERLACE_NONE},
+        {"PNG grey-alpha 8", PNG_COLOR_TYPE_GRAY_ALPHA, 8, PNG_INTERLACE_NONE},
+        {"PNG grey 8", PNG_COLOR_TYPE_GRAY, 8, PNG_INTERLACE_NONE},
+        {"PNG grey 2 Adam7", PNG_COLOR_TYPE_GRAY, 2, PNG_INTERLACE_ADAM7},
+        {"PNG grey 1", PNG_COLOR_TYPE_GRAY, 1, PNG_INTERLACE_NONE},
+        {"PNG palette 4 with tRNS", PNG_COLOR_TYPE_PALETTE, 4, PNG_INTERLACE_NONE},
+        {"PNG palette 8 with tRNS, Adam7", PNG_COLOR_TYPE_PALETTE, 8, PNG_INTERLACE_ADAM7},
+    };
+    struct buf b = {0};
+    for (size_t i = 0; i < sizeof specs / sizeof specs[0]; i++) {
+        if (png_build(&specs[i], &b)) {
+            check(0, specs[i].name, "libpng could not write it");
+            continue;
+        }
+        struct buf ref = {0};
+        struct png_spec eight = specs[i];
+        eight.depth = 8;
+        if (specs[i].depth == 16 && png_build(&eight, &ref)) {
+            check(0, specs[i].name, "libpng could not write its 8-bit version");
+            continue;
+        }
+        const struct buf *r = specs[i].depth == 16 ? &ref : &b;
+        png_image pi;
+        memset(&pi, 0, sizeof pi);
+        pi.version = PNG_IMAGE_VERSION;
+        unsigned char want[W * H * 4];
+        int ok = png_image_begin_read_from_memory(&pi, r->d, r->n);
+        pi.format = PNG_FORMAT_RGBA;
+        ok = ok && pi.width == W && pi.height == H &&
+             png_image_finish_read(&pi, NULL, want, 0, NULL);
+        check(ok, specs[i].name, "libpng's simplified reader failed on it");
+        png_image_free(&pi);
+        free(ref.d);
+        if (ok)
+            check_decode(specs[i].name, &b, want, W, H, 0);
+        check_mutations(specs[i].name, &b, 3000);
+    }
+    free(b.d);
+}
+
+#ifdef RENDER_HAVE_JPEG
+/* A JPEG of the pattern's colours (16 x 16, 4:4:4 or 4:2:0) through libjpeg: baseline,
+ * progressive by libjpeg's standard script, or by the scan script given. */
+static void jpeg_build(struct buf *b, int components, int progressive,
+                       const jpeg_scan_info *scans, int nscans)
+{
+    enum { JW = 16, JH = 16 };
+    unsigned char px[JW * JH * 3];
+    for (int i = 0; i < JW * JH; i++)
+        for (int c = 0; c < 3; c++)
+            px[3 * i + c] = pattern[i / JW % H][i % JW % W][c];
+    struct jpeg_compress_struct ci;
+    struct jpeg_error_mgr jerr;
+    unsigned char *out = NULL;
+    unsigned long outsize = 0;
+    ci.err = jpeg_std_error(&jerr);
+    jpeg_create_compress(&ci);
+    jpeg_mem_dest(&ci, &out, &outsize);
+    ci.image_width = JW;
+    ci.image_height = JH;
+    ci.input_components = components;
+    ci.in_color_space = components == 3 ? JCS_RGB : JCS_GRAYSCALE;
+    jpeg_set_defaults(&ci);
+    if (progressive)
+        jpeg_simple_progression(&ci);
+    if (scans) {
+        for (int c = 0; c < components; c++)
+            ci.comp_info[c].h_samp_factor = ci.comp_info[c].v_samp_factor = 1;
+        ci.scan_info = scans;
+        ci.num_scans = nscans;
+    }
+    jpeg_start_compress(&ci, TRUE);
+    unsigned char grey[JW];
+    while (ci.next_scanline < JH) {
+        JSAMPROW row = px + 3 * JW * ci.next_scanline;
+        if (components == 1) {
+            for (int x = 0; x < JW; x++)
+                grey[x] = row[3 * x + 1];
+            row = grey;
+        }
+        jpeg_write_scanlines(&ci, &row, 1);
+    }
+    jpeg_finish_compress(&ci);
+    jpeg_destroy_compress(&ci);
+    b->n = 0;
+    for (unsigned long i = 0; i < outsize; i++)
+        put8(b, out[i]);
+    free(out);
+}
+
+/* Overwrites the size in a JPEG's SOF0 or SOF2 frame header (height, then width, big-endian,
+ * 3 bytes after the marker's length). */
+static int jpeg_set_size(struct buf *b, unsigned w, unsigned h)
+{
+    for (size_t i = 2; i + 8 < b->n; i++)
+        if (b->d[i] == 0xff && (b->d[i + 1] == 0xc0 || b->d[i + 1] == 0xc2)) {
+            b->d[i + 5] = (unsigned char)(h >> 8);
+            b->d[i + 6] = (unsigned char)h;
+            b->d[i + 7] = (unsigned char)(w >> 8);
+            b->d[i + 8] = (unsigned char)w;
+            return 0;
+        }
+    return 1;
+}
+
+/* Decodes and checks only the size and success: the pixels are the baseline test's job. */
+static void check_jpeg_decodes(const char *name, const struct buf *b, int w, int h)
+{
+    struct sgl_image img;
+    char err[256] = "", detail[512];
+    int rc = sgl_image_decode(b->d, b->n, &img, err, sizeof err);
+    snprintf(detail, sizeof detail, "status %s (%s), %dx%d", status_name(rc), err, img.width,
+             img.height);
+    check(rc == SGL_IMAGE_OK && img.width == w && img.height == h, name, detail);
+    sgl_image_free(&img);
+}
+#endif
+
+static void test_size_limits(void)
+{
+    struct buf b = {0};
+    check(!sgl_image_size_ok(0, 1) && !sgl_image_size_ok(1, 0) &&
+              sgl_image_size_ok(SGL_IMAGE_MAX_SIDE, SGL_IMAGE_MAX_PIXELS / SGL_IMAGE_MAX_SIDE) &&
+              !sgl_image_size_ok(SGL_IMAGE_MAX_SIDE + 1, 1) &&
+              !sgl_image_size_ok(1, SGL_IMAGE_MAX_SIDE + 1) &&
+              !sgl_image_size_ok(SGL_IMAGE_MAX_SIDE, SGL_IMAGE_MAX_PIXELS / SGL_IMAGE_MAX_SIDE + 1),
+          "sgl_image_size_ok at the limits", NULL);
+#ifdef RENDER_HAVE_JPEG
+    /* The decompression bomb: a progressive file of some 700 bytes whose frame header claims
+     * 65500 x 65500. Believed, it made libjpeg allocate coefficients for the whole image
+     * before the size was looked at (the issue measured 48 s and 8.4 GB). */
+    jpeg_build(&b, 3, 1, NULL, 0);
+    check_jpeg_decodes("JPEG progressive 16x16", &b, 16, 16);
+    jpeg_set_size(&b, 65500, 65500);
+    check_refused("JPEG progressive claiming 65500x65500", b.d, b.n, "out of range");
+    jpeg_set_size(&b, 16384, 16384);
+    check_refused("JPEG progressive claiming 16384x16384", b.d, b.n, "out of range");
+    /* Within the limits, the data of a 16x16 image ends the first scan early: libjpeg would
+     * decode zeros over all 64 Mpixels for seconds; the decode stops there instead. */
+    jpeg_set_size(&b, 8192, 8192);
+    check_refused("JPEG progressive claiming 8192x8192 with 16x16 data", b.d, b.n,
+                  "ends early");
+    jpeg_build(&b, 3, 0, NULL, 0);
+    jpeg_set_size(&b, 8192, 8192);
+    check_refused("JPEG baseline claiming 8192x8192 with 16x16 data", b.d, b.n, "ends early");
+    jpeg_build(&b, 1, 1, NULL, 0);
+    check_jpeg_decodes("JPEG greyscale progressive 16x16", &b, 16, 16);
+    /* A valid script of 1 + 3 x 63 = 190 scans (every AC coefficient of every component a
+     * scan of its own): beyond the scan limit. 63 + 1 scans of one component are within. */
+    static jpeg_scan_info scans[1 + 3 * 63];
+    int n = 0;
+    scans[n++] = (jpeg_scan_info){3, {0, 1, 2, 0}, 0, 0, 0, 0};
+    for (int c = 0; c < 3; c++)
+        for (int k = 1; k < 64; k++)
+            scans[n++] = (jpeg_scan_info){1, {c, 0, 0, 0}, k, k, 0, 0};
+    jpeg_build(&b, 3, 0, scans, n);
+    check_refused("JPEG of 190 scans", b.d, b.n, "scans");
+    scans[0] = (jpeg_scan_info){1, {0, 0, 0, 0}, 0, 0, 0, 0}; /* then component 0's 63 */
+    jpeg_build(&b, 1, 0, scans, 64);
+    check_jpeg_decodes("JPEG greyscale of 64 scans", &b, 16, 16);
+#endif
+    /* PNG: IHDR's size is refused as libpng reads it (a side) or right after (the pixels). */
+    png_build(&(struct png_spec){"", PNG_COLOR_TYPE_RGB, 8, PNG_INTERLACE_NONE}, &b);
+    png_set_size(&b, 65500, 65500);
+    check_refused("PNG claiming 65500x65500", b.d, b.n, "user limit");
+    png_set_size(&b, 16384, 16384);
+    check_refused("PNG claiming 16384x16384", b.d, b.n, "out of range");
+    png_set_size(&b, 8192, 8192);
+    check_refused("PNG claiming 8192x8192 with 5x3 data", b.d, b.n, "bad PNG data");
+    /* BMP run-length data of a few bytes may stand for a whole image (calloc'd): the size is
+     * refused before. */
+    b.n = 0;
+    put8(&b, 'B');
+    put8(&b, 'M');
+    put32(&b, 0);
+    put32(&b, 0);
+    put32(&b, 14 + 40 + 8);
+    put32(&b, 40);
+    put32(&b, 16384);
+    put32(&b, 16384);
+    put16(&b, 1);
+    put16(&b, 8);
+    put32(&b, 1); /* BI_RLE8 */
+    for (int i = 0; i < 3; i++)
+        put32(&b, 0);
+    put32(&b, 2);
+    put32(&b, 0);
+    put32(&b, 0x000000ff);
+    put32(&b, 0x0000ff00);
+    put8(&b, 0);
+    put8(&b, 1); /* end of bitmap */
+    check_refused("BMP RLE8 of 16384x16384 in a few bytes", b.d, b.n, "out of range");
+    /* TGA: raw 16384 x 16384 with a few bytes of data, refused for its size. */
+    b.n = 0;
+    static const unsigned char tga[18] = {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+                                          0, 0x40, 0, 0x40, 24, 0};
+    for (int i = 0; i < 18; i++)
+        put8(&b, tga[i]);
+    for (int i = 0; i < 30; i++)
+        put8(&b, 7);
+    check_refused("TGA of 16384x16384 in a few bytes", b.d, b.n, "out of range");
+    free(b.d);
+}
+
 /* ---- sgl_image_load: files, and the .tga name making the reason specific ---- */
 static void test_files(const char *dir)
 {
@@ -1092,12 +1441,29 @@ static void test_files(const char *dir)
     free(b.d);
 }
 
+/* AddressSanitizer maps terabytes of shadow memory, which an address-space limit would break. */
+#if defined(__SANITIZE_ADDRESS__)
+#define UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define UNDER_ASAN 1
+#endif
+#endif
+
 int main(int argc, char **argv)
 {
+#ifndef UNDER_ASAN
+    /* A decoder that believed a bomb's header would take gigabytes: 4 GiB of address space
+     * makes that a failed case instead of a machine out of memory. */
+    struct rlimit rl = {(rlim_t)4 << 30, (rlim_t)4 << 30};
+    setrlimit(RLIMIT_AS, &rl);
+#endif
     index_pattern();
     test_tga();
     test_bmp();
     test_png_jpeg_other();
+    test_png_variants();
+    test_size_limits();
     if (argc > 1)
         test_files(argv[1]);
     printf("image_load_test: %d checks, %d failed\n", checks, failures);

@@ -1,7 +1,9 @@
-/* image_load.c - decodes a model's textures to RGBA8: PNG with libpng's simplified API, JPEG
- * with libjpeg, TGA and BMP by the readers below (written from the Truevision TGA 2.0 and
- * Microsoft BMP specifications); every failure comes back as a reason string, never as a
- * crash or exit, and no input makes a reader look outside the data it was given. */
+/* image_load.c - decodes a model's textures to RGBA8: PNG with libpng, JPEG with libjpeg, TGA
+ * and BMP by the readers below (written from the Truevision TGA 2.0 and Microsoft BMP
+ * specifications); every failure comes back as a reason string, never as a crash or exit, no
+ * input makes a reader look outside the data it was given, and every reader checks the
+ * header's size against one limit (SGL_IMAGE_MAX_SIDE, SGL_IMAGE_MAX_PIXELS) before it
+ * allocates for the pixels. */
 #include "image_load.h"
 
 #include <ctype.h>
@@ -21,68 +23,191 @@
 #include <jerror.h>
 #endif
 
-/* Larger sides than this are certainly a corrupt header; they would also overflow the
- * width * height * 4 byte count on 32-bit size_t. */
-#define MAX_SIDE 16384
+/* Every decoder asks this of the header's size before it allocates anything for the pixels:
+ * 0 when w x h is within the limits (image_load.h), else SGL_IMAGE_BAD with the reason in err
+ * ("PNG size 65500x65500 out of range ..."). */
+static int size_check(const char *format, unsigned long w, unsigned long h, char *err,
+                      size_t err_size)
+{
+    if (sgl_image_size_ok(w, h))
+        return 0;
+    snprintf(err, err_size, "%s size %lux%lu out of range (at most %d pixels a side and %ld pixels in all)",
+             format, w, h, SGL_IMAGE_MAX_SIDE, (long)SGL_IMAGE_MAX_PIXELS);
+    return SGL_IMAGE_BAD;
+}
+
+int sgl_image_size_ok(unsigned long w, unsigned long h)
+{
+    return w >= 1 && h >= 1 && w <= SGL_IMAGE_MAX_SIDE && h <= SGL_IMAGE_MAX_SIDE &&
+           (unsigned long long)w * h <= (unsigned long long)SGL_IMAGE_MAX_PIXELS;
+}
+
+/* ---- PNG through libpng's full API (the simplified one hides the png_struct, so its limits
+ * could not be set). ---- */
+
+/* Ancillary chunks libpng may keep in memory (text, sPLT, unknown ones; a texture needs none
+ * of them), and the largest one it may allocate, which also bounds a decompressed zTXt, iTXt
+ * or iCCP: 4 MiB holds any real ICC profile. Beyond either, libpng skips the chunk with a
+ * warning. libpng's own defaults (1000 chunks, 8 MB) are build options a distribution may
+ * change, so they are set here. */
+#define PNG_MAX_CHUNKS 128
+#define PNG_MAX_CHUNK_BYTES (4u << 20)
+
+struct png_src {
+    const unsigned char *data;
+    size_t size, pos;
+    char message[256]; /* libpng's reason for a failure */
+    char warning[96];  /* its last warning, which often says what the error means */
+};
+
+/* libpng's error callback must not return: keep the message and jump back to decode_png. */
+static void png_fail(png_structp png, png_const_charp msg)
+{
+    struct png_src *src = png_get_error_ptr(png);
+    if (src->warning[0]) /* "Invalid IHDR data" comes after "Image width exceeds user limit" */
+        snprintf(src->message, sizeof src->message, "%s: %s", msg, src->warning);
+    else
+        snprintf(src->message, sizeof src->message, "%s", msg);
+    png_longjmp(png, 1);
+}
+
+/* Warnings (a bad ancillary chunk, skipped) do not stop the decode; the last one is kept for
+ * an error that follows. */
+static void png_quiet(png_structp png, png_const_charp msg)
+{
+    struct png_src *src = png_get_error_ptr(png);
+    snprintf(src->warning, sizeof src->warning, "%s", msg);
+}
+
+static void png_read_mem(png_structp png, png_bytep out, png_size_t n)
+{
+    struct png_src *src = png_get_io_ptr(png);
+    if (n > src->size - src->pos)
+        png_error(png, "the data ends early");
+    memcpy(out, src->data + src->pos, n);
+    src->pos += n;
+}
 
 static int decode_png(const unsigned char *data, size_t size, struct sgl_image *img, char *err,
                       size_t err_size)
 {
-    png_image pi;
-    memset(&pi, 0, sizeof pi);
-    pi.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_memory(&pi, data, size)) {
-        snprintf(err, err_size, "bad PNG data (%s)", pi.message);
+    struct png_src src = {data, size, 0, "", ""};
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &src, png_fail, png_quiet);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!info) {
+        png_destroy_read_struct(&png, NULL, NULL);
+        snprintf(err, err_size, "out of memory for a PNG decoder");
         return SGL_IMAGE_BAD;
     }
-    if (pi.width < 1 || pi.height < 1 || pi.width > MAX_SIDE || pi.height > MAX_SIDE) {
-        snprintf(err, err_size, "PNG size %ux%u out of range", pi.width, pi.height);
-        png_image_free(&pi);
-        return SGL_IMAGE_BAD;
-    }
-    pi.format = PNG_FORMAT_RGBA;
-    unsigned char *rgba = malloc(PNG_IMAGE_SIZE(pi));
-    if (!rgba) {
-        snprintf(err, err_size, "out of memory for a %ux%u PNG", pi.width, pi.height);
-        png_image_free(&pi);
-        return SGL_IMAGE_BAD;
-    }
-    if (!png_image_finish_read(&pi, NULL, rgba, 0, NULL)) {
-        snprintf(err, err_size, "bad PNG data (%s)", pi.message);
+    /* volatile: assigned between setjmp and a possible longjmp, read after it. */
+    unsigned char *volatile rgba = NULL;
+    png_bytep *volatile rows = NULL;
+    if (setjmp(png_jmpbuf(png))) {
+        snprintf(err, err_size, "bad PNG data (%s)", src.message);
+        png_destroy_read_struct(&png, &info, NULL);
         free(rgba);
-        png_image_free(&pi);
+        free(rows);
         return SGL_IMAGE_BAD;
     }
-    img->width = (int)pi.width;
-    img->height = (int)pi.height;
+    png_set_read_fn(png, &src, png_read_mem);
+    /* IHDR's width and height are checked against these as libpng reads it, before any other
+     * chunk; the pixel count below, before the pixels are allocated. */
+    png_set_user_limits(png, SGL_IMAGE_MAX_SIDE, SGL_IMAGE_MAX_SIDE);
+    png_set_chunk_cache_max(png, PNG_MAX_CHUNKS);
+    png_set_chunk_malloc_max(png, PNG_MAX_CHUNK_BYTES);
+#ifdef PNG_HANDLE_AS_UNKNOWN_SUPPORTED
+    png_set_keep_unknown_chunks(png, PNG_HANDLE_CHUNK_NEVER, NULL, 0);
+#endif
+    png_read_info(png, info);
+    png_uint_32 w = png_get_image_width(png, info), h = png_get_image_height(png, info);
+    if (size_check("PNG", w, h, err, err_size)) {
+        png_destroy_read_struct(&png, &info, NULL);
+        return SGL_IMAGE_BAD;
+    }
+    /* Every colour type and depth to 8-bit RGBA: palette and grey expanded (tRNS to alpha),
+     * 16-bit channels scaled, opaque alpha added where there is none. A file whose gAMA
+     * differs from sRGB's is converted to sRGB; without gAMA the values are taken as sRGB
+     * already, 16-bit ones too (libpng's simplified API took those as linear light). */
+    png_set_alpha_mode(png, PNG_ALPHA_PNG, PNG_DEFAULT_sRGB);
+    png_set_expand(png);
+    png_set_scale_16(png);
+    png_set_gray_to_rgb(png);
+    png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    if (png_get_rowbytes(png, info) != (size_t)w * 4)
+        png_fail(png, "cannot convert its pixels to 8-bit RGBA");
+    rgba = malloc((size_t)w * h * 4);
+    rows = malloc(h * sizeof *rows);
+    if (!rgba || !rows)
+        png_fail(png, "out of memory for its pixels");
+    for (png_uint_32 y = 0; y < h; y++)
+        rows[y] = rgba + (size_t)y * w * 4;
+    png_read_image(png, rows);
+    /* The chunks after the image data (IEND, text) are not read: nothing in them matters. */
+    png_destroy_read_struct(&png, &info, NULL);
+    free(rows);
+    img->width = (int)w;
+    img->height = (int)h;
     img->rgba = rgba;
     return 0;
 }
 
 #ifdef RENDER_HAVE_JPEG
+/* libjpeg's memory for whole-image buffers (its virtual arrays; libjpeg-turbo honours
+ * max_memory_to_use for them and, having no backing store, fails beyond it). Progressive and
+ * multi-scan files keep every DCT coefficient: 2 bytes per sample and component, so 6 bytes a
+ * pixel for three full-resolution components, 384 MiB at SGL_IMAGE_MAX_PIXELS; the rest covers
+ * MCU padding and the small buffers. */
+#define JPEG_MAX_MEMORY ((long)SGL_IMAGE_MAX_PIXELS * 6 + (16L << 20))
+/* Scans a progressive file may have: each one is a pass over every coefficient, and a scan
+ * that only says "nothing changes here" takes a few bytes, so a small file of thousands of
+ * scans would take minutes. libjpeg's standard progressive script has 10, optimising encoders
+ * stay well under 100. */
+#define JPEG_MAX_SCANS 100
+
 /* libjpeg reports errors through error_exit, which must not return: jump back to the decoder
  * with the library's message kept for the caller. */
 struct jpeg_err {
     struct jpeg_error_mgr mgr;
     jmp_buf jump;
     char message[JMSG_LENGTH_MAX];
-    int truncated; /* the data ended early: libjpeg pads with grey and only warns */
 };
 
 static void jpeg_fail(j_common_ptr cinfo)
 {
     struct jpeg_err *je = (struct jpeg_err *)cinfo->err;
-    je->mgr.format_message(cinfo, je->message);
+    if (je->mgr.msg_code == JERR_NO_BACKING_STORE) /* over JPEG_MAX_MEMORY */
+        snprintf(je->message, sizeof je->message, "it needs more than %ld MiB to decode",
+                 JPEG_MAX_MEMORY >> 20);
+    else
+        je->mgr.format_message(cinfo, je->message);
     longjmp(je->jump, 1);
 }
 
 /* Warnings (level -1) about corrupt but decodable data are not fatal and stay quiet, as in
- * any viewer; a truncated file is bad input, though, since half the texture would be grey. */
+ * any viewer. Data that ends early, though, at the end of the file or of a scan's data, is
+ * bad input: the rest of the texture would be grey, and libjpeg would go on decoding zeros
+ * over the whole size the header claims; so it stops the decode at once. */
 static void jpeg_quiet(j_common_ptr cinfo, int level)
 {
     struct jpeg_err *je = (struct jpeg_err *)cinfo->err;
-    if (level < 0 && je->mgr.msg_code == JWRN_JPEG_EOF)
-        je->truncated = 1;
+    if (level < 0 && (je->mgr.msg_code == JWRN_JPEG_EOF || je->mgr.msg_code == JWRN_HIT_MARKER)) {
+        snprintf(je->message, sizeof je->message, "the %s ends early",
+                 je->mgr.msg_code == JWRN_JPEG_EOF ? "file" : "data of a scan");
+        longjmp(je->jump, 1);
+    }
+}
+
+/* Called by libjpeg as it reads the scans of a progressive file. */
+static void jpeg_scan_limit(j_common_ptr cinfo)
+{
+    j_decompress_ptr d = (j_decompress_ptr)cinfo;
+    struct jpeg_err *je = (struct jpeg_err *)cinfo->err;
+    if (d->input_scan_number > JPEG_MAX_SCANS) {
+        snprintf(je->message, sizeof je->message, "more than %d scans", JPEG_MAX_SCANS);
+        longjmp(je->jump, 1);
+    }
 }
 
 static int decode_jpeg(const unsigned char *data, size_t size, struct sgl_image *img, char *err,
@@ -90,13 +215,13 @@ static int decode_jpeg(const unsigned char *data, size_t size, struct sgl_image 
 {
     struct jpeg_decompress_struct cinfo;
     struct jpeg_err je;
+    struct jpeg_progress_mgr progress = {jpeg_scan_limit, 0, 0, 0, 0};
     /* volatile: assigned between setjmp and a possible longjmp, read after it. */
     unsigned char *volatile rgba = NULL;
     unsigned char *volatile row = NULL;
     cinfo.err = jpeg_std_error(&je.mgr);
     je.mgr.error_exit = jpeg_fail;
     je.mgr.emit_message = jpeg_quiet;
-    je.truncated = 0;
     if (setjmp(je.jump)) {
         snprintf(err, err_size, "bad JPEG data (%s)", je.message);
         jpeg_destroy_decompress(&cinfo);
@@ -105,13 +230,27 @@ static int decode_jpeg(const unsigned char *data, size_t size, struct sgl_image 
         return SGL_IMAGE_BAD;
     }
     jpeg_create_decompress(&cinfo);
+    cinfo.mem->max_memory_to_use = JPEG_MAX_MEMORY;
+    cinfo.progress = &progress;
     jpeg_mem_src(&cinfo, data, (unsigned long)size);
     jpeg_read_header(&cinfo, TRUE);
-    cinfo.out_color_space = JCS_RGB; /* libjpeg converts greyscale and YCbCr; CMYK fails */
+    /* The header's size, before jpeg_start_decompress allocates for it (a progressive file's
+     * coefficients for the whole image). Output is full size: no scaling is asked for. */
+    if (size_check("JPEG", cinfo.image_width, cinfo.image_height, err, err_size)) {
+        jpeg_destroy_decompress(&cinfo);
+        return SGL_IMAGE_BAD;
+    }
+    if (cinfo.num_components != 1 && cinfo.num_components != 3) {
+        snprintf(err, err_size, "JPEG of %d components (only greyscale and colour are read)",
+                 cinfo.num_components);
+        jpeg_destroy_decompress(&cinfo);
+        return SGL_IMAGE_BAD;
+    }
+    cinfo.out_color_space = JCS_RGB; /* libjpeg converts greyscale and YCbCr */
     jpeg_start_decompress(&cinfo);
     unsigned w = cinfo.output_width, h = cinfo.output_height;
-    if (w < 1 || h < 1 || w > MAX_SIDE || h > MAX_SIDE || cinfo.output_components != 3) {
-        snprintf(err, err_size, "JPEG size %ux%u or %d components unsupported", w, h,
+    if (cinfo.output_components != 3) {
+        snprintf(err, err_size, "JPEG of %d output components unsupported",
                  cinfo.output_components);
         jpeg_destroy_decompress(&cinfo);
         return SGL_IMAGE_BAD;
@@ -140,11 +279,6 @@ static int decode_jpeg(const unsigned char *data, size_t size, struct sgl_image 
     jpeg_finish_decompress(&cinfo);
     jpeg_destroy_decompress(&cinfo);
     free(row);
-    if (je.truncated) {
-        snprintf(err, err_size, "bad JPEG data (the file ends early)");
-        free(rgba);
-        return SGL_IMAGE_BAD;
-    }
     img->width = (int)w;
     img->height = (int)h;
     img->rgba = rgba;
@@ -198,8 +332,8 @@ static int bad_image(struct sgl_image *img, char *err, size_t err_size, const ch
     return SGL_IMAGE_BAD;
 }
 
-/* Allocates img's pixels once the header's size is known to be in range (both sides 1 ..
- * MAX_SIDE) and, where that can be known, the data long enough for them. */
+/* Allocates img's pixels once the header's size is known to be in range (size_check) and,
+ * where that can be known, the data long enough for them. */
 static int alloc_image(struct sgl_image *img, unsigned w, unsigned h, const char *format,
                        char *err, size_t err_size)
 {
@@ -424,8 +558,8 @@ static int decode_tga(const unsigned char *d, size_t size, const struct tga_head
                       struct sgl_image *img, char *err, size_t err_size)
 {
     unsigned base = h->type & ~8u;
-    if (h->width > MAX_SIDE || h->height > MAX_SIDE)
-        return bad_image(img, err, err_size, "TGA size %ux%u out of range", h->width, h->height);
+    if (size_check("TGA", h->width, h->height, err, err_size))
+        return SGL_IMAGE_BAD;
     size_t entry_bytes = (h->cmap_bits + 7) / 8;
     size_t map_bytes = h->cmap_type ? h->cmap_len * entry_bytes : 0;
     size_t pos = TGA_HEADER + h->id_len;
@@ -609,9 +743,11 @@ static int decode_bmp(const unsigned char *d, size_t size, struct sgl_image *img
     int top_down = h < 0;
     if (top_down)
         h = -h;
-    if (w < 1 || h < 1 || w > MAX_SIDE || h > MAX_SIDE)
+    if (w < 1 || h < 1)
         return bad_image(img, err, err_size, "BMP size %lldx%lld out of range", (long long)w,
                          (long long)(top_down ? -h : h));
+    if (size_check("BMP", (unsigned long)w, (unsigned long)h, err, err_size))
+        return SGL_IMAGE_BAD;
     if (comp == BI_JPEG || comp == BI_PNG) {
         snprintf(err, err_size, "BMP holding %s data (a printer format, not read)",
                  comp == BI_JPEG ? "JPEG" : "PNG");
@@ -700,7 +836,7 @@ static int decode_bmp(const unsigned char *d, size_t size, struct sgl_image *img
     unsigned uw = (unsigned)w, uh = (unsigned)h;
     if (rle) {
         /* Pixels the data skips (deltas, early ends of row or bitmap) stay transparent black,
-         * as zeroed memory: a few bytes of run-length data may stand for 16384 x 16384 pixels,
+         * as zeroed memory: a few bytes of run-length data may stand for the largest image taken,
          * and calloc's fresh pages cost nothing until the runs touch them. */
         img->rgba = calloc((size_t)uw * uh, 4);
         if (!img->rgba) {

@@ -6,6 +6,14 @@
 
 #include <stddef.h>
 
+/* The largest image any decoder here accepts, checked against the file's header before the
+ * pixels are allocated, so that a few bytes claiming a huge size cost neither memory nor time.
+ * A side may be up to 4 times GL_MAX_TEXTURE_SIZE (4096; the model loader halves larger images
+ * until they fit), the whole image up to 8192 x 8192 pixels: 256 MiB of RGBA, 4 times the
+ * largest texture the GL takes. */
+#define SGL_IMAGE_MAX_SIDE 16384
+#define SGL_IMAGE_MAX_PIXELS (8192L * 8192L)
+
 struct sgl_image {
     int width, height;     /* in pixels, both >= 1 once decoded */
     unsigned char *rgba;   /* width * height * 4 bytes, rows top-down as stored in the file */
@@ -33,5 +41,7 @@ int sgl_image_decode(const unsigned char *data, size_t size, struct sgl_image *i
  * reason in err. */
 int sgl_image_load(const char *path, struct sgl_image *img, char *err, size_t err_size);
 void sgl_image_free(struct sgl_image *img);
+/* 1 when a w x h image is within the limits above (both sides >= 1), else 0. */
+int sgl_image_size_ok(unsigned long w, unsigned long h);
 
 #endif

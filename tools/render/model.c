@@ -266,8 +266,9 @@ static int decode_embedded(const struct aiTexture *t, struct sgl_image *img, cha
 {
     if (t->mHeight == 0)
         return sgl_image_decode((const unsigned char *)t->pcData, t->mWidth, img, err, n);
-    if (t->mWidth > 16384 || t->mHeight > 16384) {
-        snprintf(err, n, "embedded texture %ux%u too large", t->mWidth, t->mHeight);
+    if (!sgl_image_size_ok(t->mWidth, t->mHeight)) {
+        snprintf(err, n, "embedded texture %ux%u too large (at most %d pixels a side, %ld in all)",
+                 t->mWidth, t->mHeight, SGL_IMAGE_MAX_SIDE, (long)SGL_IMAGE_MAX_PIXELS);
         return 1;
     }
     img->width = (int)t->mWidth;
