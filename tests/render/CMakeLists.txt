@@ -1,15 +1,17 @@
 # tests/render - softgl-render MODEL on Debian's assimp-testmodels: the spider OBJ with its
 # textures, Wuson PLY, glTF 2.0 (separate files and a .glb with an embedded texture), an STL and
 # a glTF camera must render a non-blank image (textured ones differing from --no-texture); a
-# missing file, files assimp rejects and a truncated texture must fail with one line naming the
-# file, exit 1 and no output file. Comparison against Mesa's images comes later.
+# missing file, files assimp rejects, damaged PLY files assimp hangs, segfaults or aborts on
+# (imported in a child process) and a truncated texture must fail with one line naming the
+# file, exit 1, no output or core file, within a time bound.
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND OR NOT TARGET softgl-render)
   return()
 endif()
 set(ASSIMP_MODELS_DIR /usr/share/assimp/models CACHE PATH "assimp-testmodels' model directory")
 set(cases spider_obj wuson_ply box_gltf box_glb_embedded spider_stl cameras_gltf camera_collada missing_file
-    empty_obj malformed_obj not_a_model bad_texture missing_texture)
+    empty_obj malformed_obj not_a_model bad_texture missing_texture
+    ply_header_hang ply_binary_crash ply_triangulate_abort)
 # assimp's OutOfMemory.off makes it reserve ~16 GB, which softgl-render turns into bad_alloc with
 # an address-space limit. Under AddressSanitizer there is no such limit (the shadow memory needs
 # terabytes) and ASan aborts on a failed operator new even with allocator_may_return_null, so

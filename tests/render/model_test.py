@@ -1,22 +1,34 @@
 #!/usr/bin/env python3
 """model_test.py - one softgl-render MODEL case: a model that must render (exit 0, an image
 that is not just background; with --textured also different from its --no-texture render) or
-bad input that must fail (exit 1, one stderr line naming the file, no output file left).
+bad input that must fail (exit 1, one stderr line naming the file, no output or core file left,
+within CRASH_BOUND seconds).
 
     model_test.py RENDER MODELS_DIR CASE
 CASE names an entry of CASES below. Exit 0 pass, 1 fail, 77 skip (Debian's assimp-testmodels
 not installed)."""
 import os
+import re
+import resource
 import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 # name: (file under MODELS_DIR, expectation). "ok" renders, "textured" renders and its texture
 # shows, "framed" renders through the file's camera with the model filling a fair part of the
 # image (the Collada duck's camera, yfov 37.8 degrees, shows it over about 7% of the pixels; a
 # field of view read as a half angle shrinks it below 1%), "fail" is bad input. "@badjpeg" is the spider OBJ with its JPEG texture cut short
 # (bad input), "@nojpeg" the same without that file (a warning, drawn untextured).
+# A third field is a pattern the one stderr line must match. The "@ply..." files are damaged
+# PLY files built from assimp-testmodels' cubes on which assimp 5.2 itself fails: it loops
+# forever on a header that ends before end_header, segfaults on binary data right after
+# "end_header" without its newline, and aborts on an assertion in its triangulation of an
+# ASCII file cut in its vertex list. softgl-render imports in a child process, so each must be
+# an ordinary failure (exit 1, the one line, no core file) within CRASH_BOUND seconds. On the
+# binary file assimp reads past its buffer, and what it finds there depends on the address
+# layout: it segfaults in most runs and loops in the others, so either message passes.
 CASES = {
     "spider_obj": ("OBJ/spider.obj", "textured"),
     "wuson_ply": ("PLY/Wuson.ply", "ok"),
@@ -32,7 +44,33 @@ CASES = {
     "not_a_model": ("invalid/readme.txt", "fail"),
     "bad_texture": ("@badjpeg", "fail"),
     "missing_texture": ("@nojpeg", "ok"),
+    "ply_header_hang": ("@plyhang", "fail", r"cannot import: assimp timed out after 2 s$"),
+    "ply_binary_crash": ("@plycrash", "fail",
+                         r"cannot import: assimp (crashed \(signal 11\)|timed out after 2 s)$"),
+    "ply_triangulate_abort": ("@plyabort", "fail",
+                              r"cannot import: assimp crashed \(signal 6\) after: ai_assert "
+                              r"failure in .*TriangulateProcess"),
 }
+
+# The import timeout the "@ply..." cases run with (SOFTGL_IMPORT_TIMEOUT; the default, 60 s,
+# would make the hang case slow), and the time each "fail" case must finish in.
+IMPORT_TIMEOUT = "2"
+CRASH_BOUND = 20
+
+
+def damaged_ply(models, kind, path):
+    """Writes one of the damaged PLY files described above CASES to path."""
+    ply = os.path.join(models, "PLY")
+    if kind == "@plyhang":
+        data = b"ply\nformat ascii 1.0\n"
+    elif kind == "@plycrash":
+        with open(os.path.join(ply, "cube_binary.ply"), "rb") as f:
+            data = f.read().replace(b"end_header\n", b"end_header7", 1)
+    else:
+        with open(os.path.join(ply, "cube_uv.ply"), "rb") as f:
+            data = f.read(790)
+    with open(path, "wb") as f:
+        f.write(data)
 
 SIZE = "160x120"
 TIMEOUT = 120  # seconds; a hang is a failure, not a stuck test suite
@@ -59,9 +97,21 @@ def read_ppm(path):
     return w, h, pixels
 
 
-def run(render, model, out, extra=()):
+def allow_core():
+    """In the child before exec: core files allowed (up to the hard limit), so that a crash of
+    softgl-render itself would leave one in the working directory for the check to find."""
+    soft, hard = resource.getrlimit(resource.RLIMIT_CORE)
+    resource.setrlimit(resource.RLIMIT_CORE, (hard, hard))
+
+
+def run(render, model, out, extra=(), timeout=TIMEOUT, cwd=None):
     cmd = [render, model, "-o", out, "--size", SIZE, *extra]
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=TIMEOUT)
+    env = dict(os.environ, SOFTGL_IMPORT_TIMEOUT=IMPORT_TIMEOUT)
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, errors="replace",
+                           timeout=timeout, cwd=cwd, env=env, preexec_fn=allow_core)
+    except subprocess.TimeoutExpired:
+        return None, f"no result after {timeout} s"
     return p.returncode, p.stderr
 
 
@@ -77,7 +127,7 @@ def main():
         print(__doc__, file=sys.stderr)
         return 2
     render, models, case = sys.argv[1:]
-    rel, expect = CASES[case]
+    rel, expect, pattern = (CASES[case] + (None,))[:3]
     if not os.path.isdir(os.path.join(models, "OBJ")):
         print(f"SKIP: {models}: assimp-testmodels not installed")
         return 77
@@ -92,26 +142,38 @@ def main():
                 with open(os.path.join(tmp, "SpiderTex.jpg"), "wb") as f:
                     f.write(head)
             model = os.path.join(tmp, "spider.obj")
+        elif rel.startswith("@ply"):
+            model = os.path.join(tmp, rel[1:] + ".ply")
+            damaged_ply(models, rel, model)
         else:
             model = os.path.join(models, rel)
         out = os.path.join(tmp, "out.ppm")
-        rc, err = run(render, model, out)
         if expect == "fail":
+            t = time.monotonic()
+            rc, err = run(render, model, out, timeout=CRASH_BOUND, cwd=tmp)
+            t = time.monotonic() - t
             lines = err.strip().splitlines()
             problems = []
             if rc != 1:
                 problems.append(f"exit code {rc}, expected 1")
             if len(lines) != 1 or model not in lines[0]:
                 problems.append("expected one stderr line naming the model")
+            elif pattern and not re.search(pattern, lines[0]):
+                problems.append(f"the message does not match {pattern!r}")
+            cores = [f for f in os.listdir(tmp) if f.startswith("core")]
+            if cores:
+                problems.append(f"core files: {cores}")
+            print(f"{case}: {t:.2f} s")
             if os.path.exists(out):
                 problems.append("an output file was left behind")
-            leftovers = [f for f in os.listdir(tmp) if f.startswith("out")]
+            leftovers = [f for f in os.listdir(tmp) if f.startswith(("out", "core"))]
             if leftovers:
                 problems.append(f"files left behind: {leftovers}")
             print(f"{case}: {model}: stderr: {err.strip()}")
             for p in problems:
                 print(f"FAIL: {case}: {p}")
             return 1 if problems else 0
+        rc, err = run(render, model, out)
         if rc != 0 or not os.path.exists(out):
             print(f"FAIL: {case}: exit code {rc}, no image: {err.strip()}")
             return 1

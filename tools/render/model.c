@@ -3,7 +3,7 @@
  * and lights or a bounding-sphere orbit with three-point lights, and shadows from a depth
  * texture. Used by softgl-render MODEL and softgl-view through model.h; plain GL 1.x only (no
  * GLU, no OSMesa), so the same source links to softgl and to Mesa. */
-/* sysconf, setrlimit and strcasecmp (POSIX), hidden by -std=c11 otherwise */
+/* sysconf, setrlimit, fork, poll, kill and strcasecmp (POSIX), hidden by -std=c11 otherwise */
 #define _POSIX_C_SOURCE 200809L
 
 #include "model.h"
@@ -16,12 +16,21 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <errno.h>
+#include <fcntl.h>
+#include <limits.h>
 #include <math.h>
+#include <poll.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include <sys/resource.h>
+#include <sys/wait.h>
+#ifdef __linux__
+#include <sys/prctl.h>
+#endif
+#include <time.h>
 #include <unistd.h>
 
 #ifndef GL_PHONG_WIN
@@ -414,6 +423,18 @@ int model_load_textures(struct model *m)
     return 0;
 }
 
+/* The one line for an import that ran out of memory, with the address-space limit in force
+ * (model_limit_memory; none under AddressSanitizer). */
+static void out_of_memory(const char *prog, const char *path)
+{
+    struct rlimit rl;
+    if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY)
+        fprintf(stderr, "%s: %s: cannot import: assimp ran out of memory (limit %llu MiB)\n",
+                prog, path, (unsigned long long)(rl.rlim_cur >> 20));
+    else
+        fprintf(stderr, "%s: %s: cannot import: assimp ran out of memory\n", prog, path);
+}
+
 /* Imports the file. Missing files are caught before assimp so the message is the system's;
  * assimp's own message (one line, stripped of its newline) says why it rejected a file. */
 static int load_model(struct model *m, const char *path)
@@ -437,9 +458,11 @@ static int load_model(struct model *m, const char *path)
         size_t n = strlen(msg);
         while (n && msg[n - 1] == ' ')
             msg[--n] = '\0';
-        fprintf(stderr, "%s: %s: assimp cannot import it: %s%s\n", m->prog, path,
-                strstr(msg, "bad_alloc") ? "it asks for more memory than there is, " : "",
-                n ? msg : "unknown error");
+        if (strstr(msg, "bad_alloc")) /* assimp caught std::bad_alloc: the memory limit */
+            out_of_memory(m->prog, path);
+        else
+            fprintf(stderr, "%s: %s: assimp cannot import it: %s\n", m->prog, path,
+                    n ? msg : "unknown error");
         return 1;
     }
     if ((m->scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !m->scene->mRootNode ||
@@ -455,8 +478,198 @@ static int load_model(struct model *m, const char *path)
     return 0;
 }
 
+/* ---- the import, tried first in a child process ----
+ *
+ * assimp 5.2 segfaults on some damaged files, loops forever on others and aborts on failed
+ * assertions; in the tool's own process any of these would be the tool's crash or hang. So
+ * load_model runs first in a child with limits (import_limits), whose stderr is a pipe back to
+ * the parent; only when the child succeeded does the parent import the file itself, which then
+ * takes the same deterministic path through the same code and succeeds. That costs a second
+ * import of a good file (a few milliseconds for most models, about as long again as the first
+ * for big ones; measured in the README) but keeps model.c drawing from assimp's own aiScene:
+ * copying the scene out of the child would need a serialisation of everything drawn (assimp's
+ * own assbin format loses light positions and texture names). A file the child refuses is
+ * refused with the child's message and not imported again. */
+
+/* The wall-clock limit on the child's import, in seconds: generous for any model that fits
+ * in memory (the largest of assimp-testmodels imports in under 2 s), and what a hang costs.
+ * SOFTGL_IMPORT_TIMEOUT (whole seconds, 1 to 86400) overrides it, which the tests use to keep
+ * a hang short. */
+#define IMPORT_TIMEOUT_DEFAULT 60
+#define IMPORT_MESSAGE_MAX 4096 /* bytes of the child's stderr kept (the message is one line) */
+#define CHILD_REFUSED 3         /* the child's exit status after printing why it refused */
+
+static int import_timeout(void)
+{
+    const char *e = getenv("SOFTGL_IMPORT_TIMEOUT");
+    if (e && *e) {
+        char *end;
+        long v = strtol(e, &end, 10);
+        if (*end == '\0' && v >= 1 && v <= 86400)
+            return (int)v;
+    }
+    return IMPORT_TIMEOUT_DEFAULT;
+}
+
+static double seconds_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+/* The child's limits beyond the address space model_limit_memory set (inherited): no core
+ * file (nor, on Linux, a core piped to a crash collector: the process is not dumpable), CPU
+ * time a little above the wall-clock limit, so that a child the parent no longer watches (the
+ * parent killed) still ends (SIGXCPU at the soft limit, SIGKILL at the hard); and the default
+ * action for the crash signals, so that the child dies of them where a sanitizer's handler
+ * would turn them into exit status 1 and a report about assimp, uninstrumented. */
+static void import_limits(int timeout)
+{
+    struct rlimit core = {0, 0};
+    setrlimit(RLIMIT_CORE, &core);
+#ifdef __linux__
+    prctl(PR_SET_DUMPABLE, 0, 0, 0, 0);
+#endif
+    struct rlimit cpu = {(rlim_t)timeout + 1, (rlim_t)timeout + 2};
+    setrlimit(RLIMIT_CPU, &cpu);
+    static const int crash[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+    for (size_t i = 0; i < sizeof crash / sizeof *crash; i++)
+        signal(crash[i], SIG_DFL);
+}
+
+/* Runs load_model in a child. Returns 0 when it succeeded; else 1 after one line
+ * "prog: path: reason" on stderr (the child's own message, or what became of the child). */
+static int import_in_child(const char *prog, const char *path)
+{
+    int timeout = import_timeout(), fds[2];
+    fflush(NULL); /* nothing buffered is written twice */
+    if (pipe(fds) != 0) {
+        fprintf(stderr, "%s: %s: cannot import: no pipe for the import process (%s)\n", prog,
+                path, strerror(errno));
+        return 1;
+    }
+    pid_t pid = fork();
+    if (pid < 0) {
+        fprintf(stderr, "%s: %s: cannot import: no import process (%s)\n", prog, path,
+                strerror(errno));
+        close(fds[0]);
+        close(fds[1]);
+        return 1;
+    }
+    if (pid == 0) {
+        close(fds[0]);
+        dup2(fds[1], 2);
+        close(fds[1]);
+        import_limits(timeout);
+        struct model child = {0};
+        child.prog = prog;
+        child.path = path;
+        /* _exit: no atexit handlers, no leak check, no stdio flush of the parent's buffers;
+         * the scene dies with the process. */
+        _exit(load_model(&child, path) ? CHILD_REFUSED : 0);
+    }
+    close(fds[1]);
+    fcntl(fds[0], F_SETFL, fcntl(fds[0], F_GETFL) | O_NONBLOCK);
+    char msg[IMPORT_MESSAGE_MAX + 1];
+    size_t len = 0;
+    int open_pipe = 1, status = 0, ended = 0, timed_out = 0;
+    double deadline = seconds_now() + timeout;
+    /* Read the child's messages until it closes its stderr, then wait for it to end; either
+     * way no longer than the deadline. */
+    while (!ended) {
+        double left = deadline - seconds_now();
+        if (left <= 0) {
+            kill(pid, SIGKILL);
+            timed_out = 1;
+            while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
+                ;
+            break;
+        }
+        if (open_pipe) {
+            struct pollfd pfd = {fds[0], POLLIN, 0};
+            if (poll(&pfd, 1, (int)(left * 1000) + 1) <= 0)
+                continue; /* the deadline, or a signal: the loop's test decides */
+            char chunk[1024];
+            ssize_t n = read(fds[0], chunk, sizeof chunk);
+            if (n > 0) {
+                size_t room = IMPORT_MESSAGE_MAX - len, keep = (size_t)n < room ? (size_t)n : room;
+                memcpy(msg + len, chunk, keep);
+                len += keep;
+            } else if (n == 0 || (errno != EINTR && errno != EAGAIN)) {
+                open_pipe = 0;
+            }
+        } else { /* the pipe is closed: the child is ending, or hangs without its stderr */
+            pid_t r = waitpid(pid, &status, WNOHANG);
+            if (r == pid)
+                ended = 1;
+            else if (r < 0 && errno != EINTR) {
+                fprintf(stderr, "%s: %s: cannot import: lost the import process (%s)\n", prog,
+                        path, strerror(errno));
+                close(fds[0]);
+                return 1;
+            } else {
+                struct timespec ts = {0, 10 * 1000 * 1000}; /* 10 ms */
+                nanosleep(&ts, NULL);
+            }
+        }
+    }
+    close(fds[0]);
+    msg[len] = '\0';
+    if (timed_out) {
+        fprintf(stderr, "%s: %s: cannot import: assimp timed out after %d s\n", prog, path,
+                timeout);
+        return 1;
+    }
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        return 0;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == CHILD_REFUSED && len > 0) {
+        fputs(msg, stderr); /* load_model's one line, already "prog: path: reason" */
+        if (msg[len - 1] != '\n')
+            fputc('\n', stderr);
+        return 1;
+    }
+    if (!WIFSIGNALED(status)) {
+        /* Neither success nor load_model's refusal: a sanitizer's report, say, which stays
+         * visible in full. */
+        if (len > 0) {
+            fputs(msg, stderr);
+            if (msg[len - 1] != '\n')
+                fputc('\n', stderr);
+        }
+        fprintf(stderr, "%s: %s: cannot import: the import process ended with status %d\n",
+                prog, path, WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+        return 1;
+    }
+    int sig = WTERMSIG(status);
+    if (sig == SIGXCPU) {
+        fprintf(stderr, "%s: %s: cannot import: assimp timed out after %d s of CPU time\n",
+                prog, path, timeout + 1);
+        return 1;
+    }
+    if (sig == SIGKILL) { /* not sent by this process: the kernel's OOM killer */
+        out_of_memory(prog, path);
+        return 1;
+    }
+    /* assimp's last words before it died ("ai_assert failure in ... TriangulateProcess.cpp"),
+     * if any, go on the same line: the last non-empty line of what it printed, at most 200
+     * characters of it. */
+    while (len > 0 && (msg[len - 1] == '\n' || msg[len - 1] == '\r' || msg[len - 1] == ' '))
+        msg[--len] = '\0';
+    const char *last = strrchr(msg, '\n');
+    last = last ? last + 1 : msg;
+    if (*last)
+        fprintf(stderr, "%s: %s: cannot import: assimp crashed (signal %d) after: %.200s\n",
+                prog, path, sig, last);
+    else
+        fprintf(stderr, "%s: %s: cannot import: assimp crashed (signal %d)\n", prog, path, sig);
+    return 1;
+}
+
 struct model *model_load(const char *prog, const char *path)
 {
+    if (import_in_child(prog, path))
+        return NULL;
     struct model *m = calloc(1, sizeof *m);
     if (!m) {
         fprintf(stderr, "%s: %s: out of memory\n", prog, path);
