@@ -609,7 +609,7 @@ static int import_in_child(const char *prog, const char *path)
                 close(fds[0]);
                 return 1;
             } else {
-                struct timespec ts = {0, 10 * 1000 * 1000}; /* 10 ms */
+                struct timespec ts = {0, 1000 * 1000}; /* 1 ms */
                 nanosleep(&ts, NULL);
             }
         }

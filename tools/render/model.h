@@ -36,9 +36,12 @@ struct model_view {
 
 /* Caps the process's address space (physical memory, at most 8 GiB; not under ASan) so that a
  * broken file whose header asks assimp for absurd amounts of memory fails to import instead of
- * filling memory. Call once before model_load. */
+ * filling memory; model_load's child process inherits the cap. Call once before model_load. */
 void model_limit_memory(void);
-/* Imports path. On failure prints one line "prog: path: reason" and returns NULL. */
+/* Imports path: first in a child process with a time limit (60 s, SOFTGL_IMPORT_TIMEOUT) and
+ * no core file, so that a file assimp crashes or hangs on is a failure like any other, then,
+ * once the child succeeded, in this process. Call it before any thread or window exists (it
+ * forks). On failure prints one line "prog: path: reason" and returns NULL. */
 struct model *model_load(const char *prog, const char *path);
 /* Decodes and uploads the textures; needs the GL context current. Returns 0, or 1 after one
  * line naming the texture file and why (missing or unsupported ones only warn). */
