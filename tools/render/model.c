@@ -647,7 +647,7 @@ static int import_in_child(const char *prog, const char *path)
                 prog, path, timeout + 1);
         return 1;
     }
-    if (sig == SIGKILL) { /* not sent by this process: the kernel's OOM killer */
+    if (sig == SIGKILL) { /* not sent by this process: most likely the kernel's OOM killer */
         out_of_memory(prog, path);
         return 1;
     }
