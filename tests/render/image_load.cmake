@@ -2,7 +2,10 @@
 # Included from tests/render/CMakeLists.txt (after ASSIMP_MODELS_DIR and Python3 are set up):
 #   render.image_load        image_load_test: TGA and BMP in every variant read, built in memory
 #                            and checked pixel by pixel; truncated, corrupted and mutated files
-#                            fail cleanly; PNG and JPEG still decode. Links only the decoder.
+#                            fail cleanly; every PNG type decodes as libpng's simplified reader
+#                            does, JPEG still decodes; headers claiming huge sizes (JPEG, PNG,
+#                            BMP, TGA decompression bombs) and JPEGs of too many scans are
+#                            refused within a second. Links only the decoder.
 #   render.image_load.duck   Collada/duck.dae (texture duckCM.tga) renders with its texture: no
 #                            "drawn without it" warning and an image unlike its --no-texture one.
 # Run with cmake -P (as the duck test does), this file is that test's script instead.
