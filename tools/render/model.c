@@ -485,8 +485,8 @@ static int load_model(struct model *m, const char *path)
  * load_model runs first in a child with limits (import_limits), whose stderr is a pipe back to
  * the parent; only when the child succeeded does the parent import the file itself, which then
  * takes the same deterministic path through the same code and succeeds. That costs a second
- * import of a good file (a few milliseconds for most models, about as long again as the first
- * for big ones; measured in the README) but keeps model.c drawing from assimp's own aiScene:
+ * import of a good file and some 20-40 ms for the process (measured in the README), but keeps
+ * model.c drawing from assimp's own aiScene:
  * copying the scene out of the child would need a serialisation of everything drawn (assimp's
  * own assbin format loses light positions and texture names). A file the child refuses is
  * refused with the child's message and not imported again. */
