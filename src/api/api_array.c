@@ -139,13 +139,6 @@ void GLAPIENTRY glClientActiveTexture(GLenum texture)
     ctx->arrays.client_active_texture = texture - GL_TEXTURE0;
 }
 
-#ifdef GL_ARB_multitexture
-void GLAPIENTRY glClientActiveTextureARB(GLenum texture)
-{
-    glClientActiveTexture(texture);
-}
-#endif
-
 void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *ptr)
 {
     SGL_GET_CONTEXT(ctx);

@@ -1,13 +1,12 @@
 /* api_context.c - the OSMesa-compatible context API and the per-thread current context. */
-#define _GNU_SOURCE /* dladdr, RTLD_NOLOAD for OSMesaGetProcAddress */
 #include "../alloc.h"
 #include "../context.h"
 #include "../raster.h"
 #include "../attrib.h"
 #include "../dlist.h"
+#include "proc_table.h"
 
 #include <GL/osmesa.h>
-#include <dlfcn.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -245,26 +244,13 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *width, G
     return GL_TRUE;
 }
 
-/* Every GL and OSMesa entry point is an exported symbol of this library: look the name up in
- * the library that holds this function, so another GL library in the process is never returned. */
+/* The generated table (proc_table.c) names every core command of the claimed version, every
+ * command of every advertised extension and the OSMesa functions, with the linker's address of
+ * each: this library's own function even when another GL library is loaded, and found in a
+ * static link without -rdynamic. NULL for any other name. */
 GLAPI OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char *funcName)
 {
-    if (!funcName || (strncmp(funcName, "gl", 2) != 0 && strncmp(funcName, "OSMesa", 6) != 0))
-        return NULL;
-    void *sym = NULL;
-    Dl_info info;
-    if (dladdr((void *)(OSMESAproc)OSMesaGetProcAddress, &info) && info.dli_fname) {
-        void *self = dlopen(info.dli_fname, RTLD_LAZY | RTLD_NOLOAD);
-        if (self) {
-            sym = dlsym(self, funcName);
-            dlclose(self);
-        }
-    }
-    if (!sym) /* statically linked into the program */
-        sym = dlsym(RTLD_DEFAULT, funcName);
-    OSMESAproc p;
-    memcpy(&p, &sym, sizeof p); /* object to function pointer, as POSIX allows */
-    return p;
+    return sgl_proc_lookup(funcName);
 }
 
 GLAPI void GLAPIENTRY OSMesaColorClamp(GLboolean enable)

@@ -4,6 +4,7 @@
 #include "fragops.h"
 #include "pixel.h"
 #include "select.h"
+#include "proc_table.h"
 
 #include <GL/osmesa.h>
 #include <math.h>
@@ -396,11 +397,8 @@ void GLAPIENTRY glGetDoublev(GLenum pname, GLdouble *params)
 
 /* ---- Strings, clip planes, pointers, errors ---------------------------------------------------- */
 
-/* Only what is implemented: glLoadTransposeMatrix (api_matrix.c), GL_RESCALE_NORMAL and
- * GL_SEPARATE_SPECULAR_COLOR. GL_ARB_multitexture waits for texturing. */
-static const char extensions[] =
-    "GL_ARB_transpose_matrix GL_EXT_rescale_normal GL_EXT_separate_specular_color"
-    " GL_WIN_phong_shading" /* glShadeModel(GL_PHONG_WIN), GL_PHONG_HINT_WIN (phong.c) */;
+/* GL_VERSION and GL_EXTENSIONS come from src/api/gl_extensions.txt through the generated
+ * proc_table.c: the same list that makes their entry points resolvable. */
 
 const GLubyte *GLAPIENTRY glGetString(GLenum name)
 {
@@ -413,8 +411,8 @@ const GLubyte *GLAPIENTRY glGetString(GLenum name)
     case GL_VENDOR: return (const GLubyte *)"softgl";
     case GL_RENDERER: return (const GLubyte *)"softgl (CPU)";
     /* Spec 6.1.11: "major.minor", then a space and vendor-specific information. */
-    case GL_VERSION: return (const GLubyte *)"1.5 softgl 0.1";
-    case GL_EXTENSIONS: return (const GLubyte *)extensions;
+    case GL_VERSION: return (const GLubyte *)sgl_gl_version_string;
+    case GL_EXTENSIONS: return (const GLubyte *)sgl_gl_extensions_string;
     default:
         sgl_error(ctx, GL_INVALID_ENUM);
         return NULL;

@@ -96,7 +96,7 @@ void GLAPIENTRY glMultMatrixd(const GLdouble *m)
     apply(ctx, f, false);
 }
 
-void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat m[16])
+void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat *m)
 {
     MATRIX_PRELUDE(ctx);
     SGL_SAVE(ctx, LoadTransposeMatrixf, m);
@@ -105,7 +105,7 @@ void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat m[16])
     apply(ctx, t, true);
 }
 
-void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble m[16])
+void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble *m)
 {
     MATRIX_PRELUDE(ctx);
     SGL_SAVE(ctx, LoadTransposeMatrixd, m);
@@ -115,7 +115,7 @@ void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble m[16])
     apply(ctx, f, true);
 }
 
-void GLAPIENTRY glMultTransposeMatrixf(const GLfloat m[16])
+void GLAPIENTRY glMultTransposeMatrixf(const GLfloat *m)
 {
     MATRIX_PRELUDE(ctx);
     SGL_SAVE(ctx, MultTransposeMatrixf, m);
@@ -124,7 +124,7 @@ void GLAPIENTRY glMultTransposeMatrixf(const GLfloat m[16])
     apply(ctx, t, false);
 }
 
-void GLAPIENTRY glMultTransposeMatrixd(const GLdouble m[16])
+void GLAPIENTRY glMultTransposeMatrixd(const GLdouble *m)
 {
     MATRIX_PRELUDE(ctx);
     SGL_SAVE(ctx, MultTransposeMatrixd, m);

@@ -275,11 +275,6 @@ void GLAPIENTRY glActiveTexture(GLenum texture)
     ctx->active_texture = texture - GL_TEXTURE0;
 }
 
-void GLAPIENTRY glActiveTextureARB(GLenum texture)
-{
-    glActiveTexture(texture);
-}
-
 void GLAPIENTRY glFlush(void)
 {
     PRELUDE(ctx);

@@ -242,21 +242,7 @@ static void multitexcoord(GLenum target, float s, float t, float r, float q)
     void GLAPIENTRY glMultiTexCoord4##sfx##v(GLenum u, const T *v)                                \
     {                                                                                             \
         multitexcoord(u, (float)v[0], (float)v[1], (float)v[2], (float)v[3]);                     \
-    }                                                                                             \
-    void GLAPIENTRY glMultiTexCoord1##sfx##ARB(GLenum u, T s) { glMultiTexCoord1##sfx(u, s); }    \
-    void GLAPIENTRY glMultiTexCoord2##sfx##ARB(GLenum u, T s, T t) { glMultiTexCoord2##sfx(u, s, t); } \
-    void GLAPIENTRY glMultiTexCoord3##sfx##ARB(GLenum u, T s, T t, T r)                           \
-    {                                                                                             \
-        glMultiTexCoord3##sfx(u, s, t, r);                                                        \
-    }                                                                                             \
-    void GLAPIENTRY glMultiTexCoord4##sfx##ARB(GLenum u, T s, T t, T r, T q)                      \
-    {                                                                                             \
-        glMultiTexCoord4##sfx(u, s, t, r, q);                                                     \
-    }                                                                                             \
-    void GLAPIENTRY glMultiTexCoord1##sfx##vARB(GLenum u, const T *v) { glMultiTexCoord1##sfx##v(u, v); } \
-    void GLAPIENTRY glMultiTexCoord2##sfx##vARB(GLenum u, const T *v) { glMultiTexCoord2##sfx##v(u, v); } \
-    void GLAPIENTRY glMultiTexCoord3##sfx##vARB(GLenum u, const T *v) { glMultiTexCoord3##sfx##v(u, v); } \
-    void GLAPIENTRY glMultiTexCoord4##sfx##vARB(GLenum u, const T *v) { glMultiTexCoord4##sfx##v(u, v); }
+    }
 DEFINE_TEXCOORD(s, GLshort)
 DEFINE_TEXCOORD(i, GLint)
 DEFINE_TEXCOORD(f, GLfloat)
