@@ -77,3 +77,40 @@ if(SOFTGL_OTHER_CXX)
   softgl_header_compile_test(headers.compile_cxx_${_hdr_other_cxx_name}
     "${SOFTGL_OTHER_CXX}" -x c++ -std=c++11)
 endif()
+
+# ---- softgl against the Khronos registry (gl.xml, Debian package khronos-api) ----
+# check_glxml.py exits 77 (skipped) only when gl.xml is missing; build.sh installs it.
+set(SOFTGL_GL_XML "/usr/share/khronos-api/gl.xml" CACHE FILEPATH "The Khronos registry's gl.xml")
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  get_filename_component(_hdr_root "${SOFTGL_INCLUDE_DIR}/.." ABSOLUTE)
+  set(_glxml ${Python3_EXECUTABLE} "${_hdr_src}/check_glxml.py")
+  # The checked-in glext.h, proc_table.c and gl_aliases.c are the generator's output.
+  add_test(NAME headers.glxml_generated
+    COMMAND ${_glxml} generated "${_hdr_root}" "${SOFTGL_GL_XML}")
+  # Headers: glad/GLEW guards, glext.h prototypes, GL_GLEXT_LEGACY, extension macros.
+  add_test(NAME headers.glxml_compile
+    COMMAND ${_glxml} compile "${_hdr_root}" "${SOFTGL_GL_XML}" "${CMAKE_C_COMPILER}"
+            "${_hdr_bin}/glxml_compile")
+  set_tests_properties(headers.glxml_generated headers.glxml_compile
+    PROPERTIES SKIP_RETURN_CODE 77)
+  if(TARGET softgl AND TARGET softgl_static)
+    # The resolver, linked against the shared library and against the static one without
+    # -rdynamic (ENABLE_EXPORTS OFF): name lookup must not depend on the dynamic symbol table.
+    add_executable(glxml_resolve glxml_resolve.c)
+    target_link_libraries(glxml_resolve PRIVATE softgl)
+    add_executable(glxml_resolve_static glxml_resolve.c)
+    target_link_libraries(glxml_resolve_static PRIVATE softgl_static)
+    set_target_properties(glxml_resolve glxml_resolve_static PROPERTIES ENABLE_EXPORTS OFF)
+    add_test(NAME headers.glxml_names
+      COMMAND ${_glxml} names "${_hdr_root}" "${SOFTGL_GL_XML}" "${CMAKE_NM}"
+              $<TARGET_FILE:softgl> $<TARGET_FILE:glxml_resolve>
+              $<TARGET_FILE:glxml_resolve_static>)
+    set_tests_properties(headers.glxml_names PROPERTIES SKIP_RETURN_CODE 77)
+    # Every function gl.h and osmesa.h declare is exported (no registry needed).
+    add_test(NAME headers.glxml_gl_h_exported
+      COMMAND ${_glxml} gl_h "${_hdr_root}" "${CMAKE_NM}" $<TARGET_FILE:softgl>)
+  endif()
+else()
+  message(STATUS "tests/headers: no Python 3, the gl.xml checks are not added")
+endif()

@@ -6,7 +6,11 @@
  * specification fixes, the macros programs test, and takes the address of
  * a sample of entry points through pointers of the type the OpenGL 1.5
  * specification gives them, so a wrong prototype fails to compile.
+ * GL_GLEXT_PROTOTYPES makes <GL/glext.h> (which gl.h includes) declare the
+ * functions of later versions that softgl does not export: their prototypes
+ * are checked too.
  */
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
@@ -28,8 +32,13 @@
 #error "GL_VERSION_1_1 .. GL_VERSION_1_5 must be defined to 1"
 #endif
 
-#if !GL_ARB_multitexture || !GL_ARB_imaging || !GL_WIN_phong_shading
+#if !GL_ARB_multitexture || !GL_EXT_texture_env_add || !GL_WIN_phong_shading
 #error "extension guard macros missing"
+#endif
+
+/* Extension macros promise the library implements the extension. */
+#if defined(GL_ARB_imaging) || defined(GL_ARB_vertex_buffer_object)
+#error "macro defined for an extension softgl does not implement"
 #endif
 
 /* Programs select OSMesaCreateContextAttribs on this version test. */
@@ -171,7 +180,7 @@ static const struct {
 } sample[] = { SAMPLE(TABLE_ENTRY) };
 
 /* The way programs fetch an entry point through OSMesa, with the pointer
- * type gl.h provides for every post-1.1 entry point. */
+ * type glext.h provides for every post-1.1 entry point. */
 PFNGLBINDBUFFERPROC softgl_headers_lookup(void);
 PFNGLBINDBUFFERPROC softgl_headers_lookup(void)
 {

@@ -1,8 +1,11 @@
 /*
  * signatures.c - every softgl prototype must be compatible with Mesa's.
  *
- * softgl's headers and Mesa's use different include guards, so both can be
- * read in one translation unit.  C makes a second declaration of a function
+ * softgl's headers and Mesa's use the same include guards (__gl_h_,
+ * __gl_glext_h_) and version and extension macros; check_signatures.sh
+ * writes softgl_withdraw.h, which #undefs every one of them softgl's headers
+ * defined, so that Mesa's headers are read in full after softgl's in one
+ * translation unit.  C makes a second declaration of a function
  * with an incompatible type a hard error ("conflicting types"), so this
  * file compiles only if each entry point Mesa also declares has a matching
  * return type and parameter list in our headers; likewise a typedef may be
@@ -11,17 +14,18 @@
  * "quoted" includes find softgl's headers, <angled> ones find Mesa's.
  */
 
-#include "GL/gl.h" /* softgl */
-
-/*
- * Our gl.h claims 1.4, 1.5 and ARB_multitexture, which would make Mesa's
- * headers skip exactly the declarations we want compared; withdraw the
- * claims and ask glext.h for its prototypes.
- */
-#undef GL_VERSION_1_4
-#undef GL_VERSION_1_5
-#undef GL_ARB_multitexture
+/* Both glext.h files declare their prototypes: softgl's generated ones are
+ * compared with Mesa's too. */
 #define GL_GLEXT_PROTOTYPES 1
+#include "GL/gl.h" /* softgl, which includes softgl's glext.h */
+
+#ifndef SOFTGL_GL_H
+#error "softgl's gl.h was not found through -iquote"
+#endif
+
+/* Withdraw softgl's guards and claims, or Mesa's headers would skip exactly
+ * the declarations to compare. */
+#include "softgl_withdraw.h"
 #include <GL/gl.h> /* Mesa, which includes Mesa's glext.h */
 
 /*
@@ -34,10 +38,6 @@
 #undef GL_VERSION_1_3
 #undef __gl_glext_h_
 #include <GL/glext.h> /* Mesa */
-
-#ifndef SOFTGL_GL_H
-#error "softgl's gl.h was not found through -iquote"
-#endif
 
 /* softgl's osmesa.h; its own <GL/gl.h> is Mesa's, already read. */
 #include "GL/osmesa.h"
