@@ -23,6 +23,9 @@ case "$job" in test | asan) pkgs="$pkgs xvfb xauth freeglut3-dev libglu1-mesa-de
 # Xvfb (xdotool, xwd from x11-apps) and checks the font tables against xfonts-base (python3).
 pkgs="$pkgs libx11-dev libxext-dev"
 case "$job" in test | asan) pkgs="$pkgs xdotool x11-apps xfonts-base python3" ;; esac
+# tests/headers checks softgl's names, exports and generated headers against the Khronos
+# registry's gl.xml (tools/gen_gl.py generates glext.h and the GetProcAddress table from it).
+case "$job" in test | asan) pkgs="$pkgs khronos-api" ;; esac
 # softgl-render MODEL imports through assimp and decodes JPEG textures with libjpeg (PNG: libpng);
 # tests/render renders Debian's assimp-testmodels.
 pkgs="$pkgs libassimp-dev libjpeg-dev"

@@ -39,7 +39,4 @@ if(SGL_HAVE_LIBFUZZER)
   target_compile_options(sgl_fuzz_gl_calls_fuzzer PRIVATE -fsanitize=fuzzer ${SGL_FUZZ_FLAGS})
   target_link_options(sgl_fuzz_gl_calls_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(sgl_fuzz_gl_calls_fuzzer PRIVATE sgl_fuzz_softgl)
-  # OSMesaGetProcAddress finds statically linked entry points with dlsym(RTLD_DEFAULT), which
-  # sees only symbols the executable exports (-rdynamic).
-  set_target_properties(sgl_fuzz_gl_calls_fuzzer PROPERTIES ENABLE_EXPORTS ON)
 endif()
