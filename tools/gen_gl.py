@@ -270,8 +270,12 @@ def gen_glext(reg, claims, gl_h_types):
         w(text)
     w("")
     # A command several blocks require (a version and the extension it came from) is declared in
-    # the first one only: C99 and C++98 reject a repeated typedef.
+    # the first one only: C99 and C++98 reject a repeated typedef. 1.0 and 1.1 commands that a
+    # later version requires again (glGetPointerv in 4.3) are gl.h's.
     seen = set()
+    for fname, num, enums, cmds in reg.features:
+        if version_key(num) <= (1, 1):
+            seen.update(cmds)
     for fname, num, enums, cmds in reg.features:
         if version_key(num) <= (1, 1):
             continue  # declared by gl.h
@@ -408,8 +412,6 @@ def main():
     mode.add_argument("--required", action="store_true", help="print the required names")
     mode.add_argument("--version-commands", metavar="V", help="print version V's commands")
     mode.add_argument("--extensions-all", action="store_true", help="print every extension")
-    mode.add_argument("--advertised", action="store_true", help="print advertised extensions")
-    mode.add_argument("--claimed-version", action="store_true", help="print the claimed version")
     args = ap.parse_args()
 
     if not os.path.isfile(args.registry):
@@ -430,12 +432,6 @@ def main():
         return 0
     if args.extensions_all:
         print("\n".join(sorted(reg.extension_names)))
-        return 0
-    if args.advertised:
-        print("\n".join(claims.extensions))
-        return 0
-    if args.claimed_version:
-        print(claims.version)
         return 0
 
     stale = []

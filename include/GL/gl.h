@@ -1132,7 +1132,8 @@ GLAPI void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end,
 
 /* --------------------------------------------------------------------- */
 /* ARB_imaging: the optional imaging subset of 1.2 (blend color and       */
-/* equation became core in 1.4)                                           */
+/* equation became core in 1.4). Of its functions softgl implements       */
+/* those two; the others' enumerants are defined all the same.            */
 /* --------------------------------------------------------------------- */
 
 /* Constant blend color and blend equation */
