@@ -22,6 +22,7 @@
 #define SGL_MAX_NAME_STACK_DEPTH 64     /* GL_MAX_NAME_STACK_DEPTH (selection), as Mesa */
 #define SGL_MAX_POINT_SIZE 255.0f        /* aliased point size range [1, 255], as Mesa */
 #define SGL_MAX_LINE_WIDTH 255.0f        /* aliased line width range [1, 255], as Mesa */
+#define SGL_MAX_PIXEL_MAP 256            /* GL_MAX_PIXEL_MAP_TABLE, as Mesa */
 
 /* Vertices gathered between glBegin and glEnd are processed in batches of this many; the batch is
  * flushed (transformed, lit, assembled) when full, carrying over the vertices an unfinished
@@ -242,6 +243,11 @@ typedef struct sgl_context {
     GLint scissor[4];           /* x, y, width, height */
     GLuint stencil_writemask;
     bool dither;                /* GL_DITHER (accepted, no effect on 8-bit targets) */
+    GLenum draw_buffer;         /* GL_DRAW_BUFFER as named (GL_FRONT): every accepted name is the
+                                   one OSMesa buffer; GL_NONE turns colour writes off */
+    GLint clear_index;          /* GL_INDEX_CLEAR_VALUE (0) and GL_INDEX_WRITEMASK (all ones):
+                                   kept for glGet and the attribute stack, no effect in RGBA */
+    GLuint index_writemask;
     /* Fog (GL_FOG_BIT; api_fragment.c). The enable is in enable_extra. */
     struct {
         GLenum mode;            /* GL_EXP; GL_LINEAR, GL_EXP2 */
@@ -277,13 +283,25 @@ typedef struct sgl_context {
     /* Pixel store (client state) */
     sgl_pixel_store pack, unpack;
 
-    /* Pixel transfer and zoom (GL_PIXEL_MODE_BIT; pixel.c, pixels.c) */
+    /* Pixel transfer and zoom, pixel maps, read buffer (GL_PIXEL_MODE_BIT; pixel.c, pixels.c) */
     struct sgl_pixel_transfer {
         float scale[4], bias[4]; /* GL_RED/GREEN/BLUE/ALPHA_SCALE (1) and _BIAS (0) */
         float depth_scale, depth_bias; /* GL_DEPTH_SCALE (1), GL_DEPTH_BIAS (0) */
         GLint index_shift, index_offset; /* GL_INDEX_SHIFT, GL_INDEX_OFFSET (0) */
-        bool map_color, map_stencil; /* GL_MAP_COLOR/_STENCIL: stored, maps not implemented */
+        bool map_color, map_stencil; /* GL_MAP_COLOR, GL_MAP_STENCIL (false) */
         float zoom[2];           /* glPixelZoom x, y (1, 1) */
+        GLenum read_buffer;      /* GL_READ_BUFFER as named (GL_FRONT); GL_NONE: no colour
+                                    source (api_state.c) */
+        /* glPixelMap tables (spec 3.6.3), each 1 entry of 0 initially. Sizes are indexed by
+         * map - GL_PIXEL_MAP_I_TO_I; the index-addressed maps (I_TO_*, S_TO_S) have 2^n
+         * entries. Colour maps (I_TO_R/G/B/A, R_TO_R ... A_TO_A: color[map - I_TO_R]) keep
+         * components as given, clamped only when used; colour indices (I_TO_I) are fixed point
+         * of unspecified precision, kept as double (exact for every 32-bit integer); stencil
+         * indices (S_TO_S) are integers, floats rounded to nearest when specified. */
+        GLint map_size[10];
+        float map_color_tab[8][SGL_MAX_PIXEL_MAP];
+        double map_i_to_i[SGL_MAX_PIXEL_MAP];
+        int64_t map_s_to_s[SGL_MAX_PIXEL_MAP];
     } pixel;
 
     /* Current raster position (GL_CURRENT_BIT; api_raster.c) */

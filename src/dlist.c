@@ -46,6 +46,8 @@ enum {
     SGL_OP_PIXELS,     /* api_pixels.c: kind (0 glDrawPixels, 1 glBitmap), width, height,
                           format, xorig, yorig, xmove, ymove, data index of the unpacked image
                           (UINT32_MAX: none; sgl_pixels_list_replay) */
+    SGL_OP_PIXEL_MAP,  /* glPixelMap: map, mapsize, SGL_PIXEL_MAP_* kind, data index of the
+                          mapsize values (UINT32_MAX: none) */
     SGL_OP_STIPPLE,    /* glPolygonStipple: data index of the 32 unpacked rows */
     SGL_OP_COUNT
 };
@@ -608,6 +610,50 @@ void sgl_dlist_save_Bitmap(sgl_context *ctx, GLsizei width, GLsizei height, GLfl
     save_pixels(ctx, 1, width, height, 0, 0, args, bitmap);
 }
 
+void sgl_dlist_save_PixelMap(sgl_context *ctx, GLenum map, GLsizei mapsize, const void *values,
+                             int kind)
+{
+    sgl_dlist_word *w = node(ctx, SGL_OP_PIXEL_MAP, 4);
+    if (!w)
+        return;
+    w[1].u = map;
+    w[2].i = mapsize;
+    w[3].u = (GLuint)kind;
+    w[4].u = UINT32_MAX;
+    if (mapsize < 1 || mapsize > SGL_MAX_PIXEL_MAP || !values)
+        return;
+    sgl_dlist_word idx;
+    sgl_dlist_word *d = data(ctx, (size_t)mapsize, &idx);
+    if (!d)
+        return;
+    w[4] = idx;
+    for (GLsizei i = 0; i < mapsize; i++) {
+        if (kind == SGL_PIXEL_MAP_FLOAT)
+            d[i].f = ((const GLfloat *)values)[i];
+        else if (kind == SGL_PIXEL_MAP_UINT)
+            d[i].u = ((const GLuint *)values)[i];
+        else
+            d[i].u = ((const GLushort *)values)[i];
+    }
+}
+
+static void replay_pixel_map(const sgl_dlist_word *p, const sgl_dlist_word *d)
+{
+    GLenum map = p[1].u;
+    GLsizei mapsize = p[2].i;
+    const sgl_dlist_word *v = p[4].u == UINT32_MAX ? NULL : d + p[4].u;
+    if (p[3].u == SGL_PIXEL_MAP_FLOAT) {
+        glPixelMapfv(map, mapsize, v ? &v->f : NULL);
+    } else if (p[3].u == SGL_PIXEL_MAP_UINT) {
+        glPixelMapuiv(map, mapsize, v ? &v->u : NULL);
+    } else {
+        GLushort us[SGL_MAX_PIXEL_MAP];
+        for (GLsizei i = 0; v && i < mapsize; i++)
+            us[i] = (GLushort)v[i].u;
+        glPixelMapusv(map, mapsize, v ? us : NULL);
+    }
+}
+
 /* ---- Texture images (api_texture.c) ------------------------------------------------------------ */
 
 static void save_tex_image(sgl_context *ctx, int kind, GLenum target, GLint level, GLint a,
@@ -800,6 +846,10 @@ static void replay(sgl_context *ctx, const sgl_dlist_word *code, size_t len,
             p += 10;
             break;
         }
+        case SGL_OP_PIXEL_MAP: /* api_pixels.c */
+            replay_pixel_map(p, d);
+            p += 5;
+            break;
         case SGL_OP_TEX_IMAGE: /* api_texture.c */
             sgl_tex_list_replay(ctx, (int)p[1].u, p[2].u, p[3].i, p[4].i, p[5].i, p[6].i,
                                 p[7].i, p[8].i, p[9].u,

@@ -92,6 +92,10 @@ void sgl_dlist_free(sgl_context *ctx); /* safe on a context whose init failed */
     X(ClearDepth, 1, (D))                                                                         \
     X(ClearStencil, 1, (I))                                                                       \
     X(ColorMask, 4, (U, U, U, U))                                                                 \
+    X(DrawBuffer, 1, (U))                                                                         \
+    X(ReadBuffer, 1, (U))                                                                         \
+    X(ClearIndex, 1, (F))                                                                         \
+    X(IndexMask, 1, (U))                                                                          \
     X(StencilMask, 1, (U))                                                                        \
     X(Scissor, 4, (I, I, I, I))                                                                   \
     X(CullFace, 1, (U))                                                                           \
@@ -283,6 +287,10 @@ void sgl_dlist_save_DrawPixels(sgl_context *ctx, GLsizei width, GLsizei height, 
                                GLenum type, const GLvoid *pixels);
 void sgl_dlist_save_Bitmap(sgl_context *ctx, GLsizei width, GLsizei height, GLfloat xorig,
                            GLfloat yorig, GLfloat xmove, GLfloat ymove, const GLubyte *bitmap);
+/* glPixelMap{fv,uiv,usv} (kind: SGL_PIXEL_MAP_* of pixels.h) copies its values when mapsize is
+ * valid; otherwise it stores none and the replay raises the size error. */
+void sgl_dlist_save_PixelMap(sgl_context *ctx, GLenum map, GLsizei mapsize, const void *values,
+                             int kind);
 
 /* ---- Execution and state (api_dlist.c, attrib.h) ------------------------------------------- */
 

@@ -772,8 +772,8 @@ void sgl_fragment_validate(sgl_context *ctx)
     rs->write_mask565 = (uint16_t)((ctx->color_mask[0] ? 0xf800 : 0) |
                                    (ctx->color_mask[1] ? 0x07e0 : 0) |
                                    (ctx->color_mask[2] ? 0x001f : 0));
-    if (!fb->color || written == 0)
-        rs->write = NULL;
+    if (!fb->color || written == 0 || ctx->draw_buffer == GL_NONE)
+        rs->write = NULL; /* also glDrawBuffer(GL_NONE): depth and stencil are still written */
     else
         rs->write = pick_write(fb->format, written != stored);
 

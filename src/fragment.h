@@ -133,6 +133,7 @@ typedef struct sgl_raster_key {
     bool depth_test, depth_mask;
     GLenum depth_func;
     bool color_mask[4];
+    GLenum draw_buffer;         /* GL_NONE: no colour write */
     void *stencil;              /* the stencil buffer (fragment stages read it) */
     unsigned tex_active_mask;   /* ctx->tex.active_mask: which texture coordinates to evaluate */
     GLenum shade_model;         /* GL_PHONG_WIN selects per-fragment lighting */

@@ -520,6 +520,13 @@ void sgl_pixel_state_init(sgl_context *ctx)
     p->index_shift = p->index_offset = 0;
     p->map_color = p->map_stencil = false;
     p->zoom[0] = p->zoom[1] = 1.0f;
+    p->read_buffer = GL_FRONT;
+    /* Every map: one entry of 0 (spec table 3.3). */
+    for (int m = 0; m < 10; m++)
+        p->map_size[m] = 1;
+    memset(p->map_color_tab, 0, sizeof p->map_color_tab);
+    memset(p->map_i_to_i, 0, sizeof p->map_i_to_i);
+    memset(p->map_s_to_s, 0, sizeof p->map_s_to_s);
 
     /* Raster position (table 6.5): window origin, valid, colour white, texcoords (0,0,0,1). */
     struct sgl_raster_pos *r = &ctx->raster_pos;
@@ -539,6 +546,8 @@ void sgl_pixel_state_init(sgl_context *ctx)
 bool sgl_pixel_transfer_rgba_active(const sgl_context *ctx)
 {
     const struct sgl_pixel_transfer *p = &ctx->pixel;
+    if (p->map_color)
+        return true;
     for (int c = 0; c < 4; c++)
         if (p->scale[c] != 1.0f || p->bias[c] != 0.0f)
             return true;
@@ -550,12 +559,44 @@ bool sgl_pixel_transfer_depth_active(const sgl_context *ctx)
     return ctx->pixel.depth_scale != 1.0f || ctx->pixel.depth_bias != 0.0f;
 }
 
+/* Table entry for a component in [0,1] (NaN -> 0) of a map of `size` entries: the spec's
+ * address, c * (size - 1) rounded to the nearest integer (3.6.5 "RGBA to RGBA lookup"). */
+static int map_address(float c, int size)
+{
+    float x = clamp01(c) * (float)(size - 1);
+    return (int)(x + 0.5f);
+}
+
 void sgl_pixel_transfer_rgba(const sgl_context *ctx, float *rgba, size_t n)
 {
     const struct sgl_pixel_transfer *p = &ctx->pixel;
     for (size_t i = 0; i < n; i++)
         for (int c = 0; c < 4; c++)
             rgba[4 * i + c] = rgba[4 * i + c] * p->scale[c] + p->bias[c];
+    if (!p->map_color)
+        return;
+    /* R_TO_R, G_TO_G, B_TO_B, A_TO_A: after scale and bias, each component clamped, then
+     * replaced by its table entry (clamped later, in the final conversion, as any component). */
+    for (int c = 0; c < 4; c++) {
+        const float *tab = p->map_color_tab[4 + c];
+        int size = p->map_size[GL_PIXEL_MAP_R_TO_R - GL_PIXEL_MAP_I_TO_I + c];
+        for (size_t i = 0; i < n; i++)
+            rgba[4 * i + c] = tab[map_address(rgba[4 * i + c], size)];
+    }
+}
+
+void sgl_pixel_index_to_rgba(const sgl_context *ctx, const uint32_t *idx, float *rgba, size_t n)
+{
+    const struct sgl_pixel_transfer *p = &ctx->pixel;
+    /* Spec 3.6.5 "Color index lookup": the index, ANDed with 2^n - 1 for a table of 2^n entries,
+     * addresses I_TO_R, I_TO_G, I_TO_B and I_TO_A. Indices are integers here (no fraction bits
+     * survive unpacking), so the spec's rounding to the nearest integer changes nothing. */
+    for (int c = 0; c < 4; c++) {
+        const float *tab = p->map_color_tab[c];
+        uint32_t mask = (uint32_t)p->map_size[GL_PIXEL_MAP_I_TO_R - GL_PIXEL_MAP_I_TO_I + c] - 1u;
+        for (size_t i = 0; i < n; i++)
+            rgba[4 * i + c] = tab[idx[i] & mask];
+    }
 }
 
 void sgl_pixel_transfer_depth(const sgl_context *ctx, float *z, size_t n)
@@ -579,4 +620,18 @@ void sgl_pixel_transfer_index(const sgl_context *ctx, uint32_t *idx, size_t n)
             v = (uint32_t)((int32_t)v >> -s);
         idx[i] = v + (uint32_t)ctx->pixel.index_offset;
     }
+}
+
+void sgl_pixel_transfer_stencil(const sgl_context *ctx, uint32_t *idx, size_t n)
+{
+    sgl_pixel_transfer_index(ctx, idx, n);
+    if (!ctx->pixel.map_stencil)
+        return;
+    /* "Stencil index lookup": the index ANDed with 2^n - 1 addresses S_TO_S; entries are stored
+     * as 64-bit integers and become the index modulo 2^32 (two's complement for negative ones),
+     * which the buffer's own mask then reduces to its bits. */
+    const struct sgl_pixel_transfer *p = &ctx->pixel;
+    uint32_t mask = (uint32_t)p->map_size[GL_PIXEL_MAP_S_TO_S - GL_PIXEL_MAP_I_TO_I] - 1u;
+    for (size_t i = 0; i < n; i++)
+        idx[i] = (uint32_t)(uint64_t)p->map_s_to_s[idx[i] & mask];
 }

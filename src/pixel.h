@@ -82,16 +82,23 @@ void sgl_pack_depth(const sgl_pixel_store *ps, int width, int height, GLenum typ
 
 /* Initial pixel transfer and zoom, raster position and accumulation clear value (state.c). */
 void sgl_pixel_state_init(sgl_context *ctx);
-/* Whether scale/bias would change colour values (1 and 0 everywhere: a no-op). */
+/* Whether scale/bias or GL_MAP_COLOR would change colour values (scale 1, bias 0 and no map:
+ * a no-op). */
 bool sgl_pixel_transfer_rgba_active(const sgl_context *ctx);
 bool sgl_pixel_transfer_depth_active(const sgl_context *ctx);
-/* c = c * scale + bias per channel, n RGBA pixels, in float; not clamped (callers clamp when
- * the values reach the framebuffer or a fixed-point image, as the spec's final conversion). */
+/* c = c * scale + bias per channel, n RGBA pixels, in float, then with GL_MAP_COLOR the
+ * R_TO_R ... A_TO_A lookup; not clamped (callers clamp when the values reach the framebuffer or
+ * a fixed-point image, as the spec's final conversion). */
 void sgl_pixel_transfer_rgba(const sgl_context *ctx, float *rgba, size_t n);
+/* Colour indices (after sgl_pixel_transfer_index) to RGBA through the I_TO_R/G/B/A maps, for
+ * every target that needs RGBA (spec 3.6.5; always, in an RGBA context); not clamped. */
+void sgl_pixel_index_to_rgba(const sgl_context *ctx, const uint32_t *idx, float *rgba, size_t n);
 /* z = z * GL_DEPTH_SCALE + GL_DEPTH_BIAS, clamped to [0,1]. */
 void sgl_pixel_transfer_depth(const sgl_context *ctx, float *z, size_t n);
 /* Index arithmetic shift by GL_INDEX_SHIFT (left if positive) and add GL_INDEX_OFFSET. */
 void sgl_pixel_transfer_index(const sgl_context *ctx, uint32_t *idx, size_t n);
+/* Stencil indices: the same shift and offset, then with GL_MAP_STENCIL the S_TO_S lookup. */
+void sgl_pixel_transfer_stencil(const sgl_context *ctx, uint32_t *idx, size_t n);
 
 /* ---- State queries and the attribute stack (api_pixels.c) -------------------------------------- */
 

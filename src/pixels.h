@@ -48,6 +48,10 @@ void sgl_pixels_list_unpack(sgl_context *ctx, int kind, GLsizei w, GLsizei h, GL
 void sgl_pixels_list_replay(sgl_context *ctx, int kind, GLsizei w, GLsizei h, GLenum format,
                             const float bitmap_args[4], const float *data);
 
+/* api_pixels.c: how glPixelMap's values are given (glPixelMapfv, uiv, usv), for its display-list
+ * saver (dlist.c), which copies mapsize values of that type and replays the same entry point. */
+enum { SGL_PIXEL_MAP_FLOAT, SGL_PIXEL_MAP_UINT, SGL_PIXEL_MAP_USHORT };
+
 /* accum.c */
 /* (Re)allocate the accumulation buffer for the bound size when the context has accum bits;
  * false on allocation failure (the old buffer is kept). Called by sgl_fb_bind. */

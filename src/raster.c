@@ -41,6 +41,7 @@ static sgl_raster_key current_key(const sgl_context *ctx)
     k.depth_func = ctx->depth_func;
     for (int i = 0; i < 4; i++)
         k.color_mask[i] = ctx->color_mask[i];
+    k.draw_buffer = ctx->draw_buffer;
     k.stencil = ctx->fb.stencil;
     k.tex_active_mask = ctx->tex.active_mask;
     k.shade_model = ctx->shade_model;

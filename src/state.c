@@ -182,6 +182,9 @@ void sgl_state_init(sgl_context *ctx)
     ctx->scissor_test = false;
     ctx->stencil_writemask = 0xffu; /* all bits of the 8-bit stencil buffer (reads back 255) */
     ctx->dither = true;
+    ctx->draw_buffer = GL_FRONT;      /* what Mesa's single-buffered OSMesa context reports */
+    ctx->clear_index = 0;
+    ctx->index_writemask = 0xffffffffu;
     /* Fog, alpha, stencil, blend, logic op, polygon stipple (api_fragment.c). */
     ctx->fog.mode = GL_EXP;
     ctx->fog.density = 1;

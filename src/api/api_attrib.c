@@ -245,6 +245,9 @@ typedef struct color_attr {
     float clear[4];
     bool mask[4];
     bool dither;
+    GLenum draw_buffer;
+    GLint clear_index;
+    GLuint index_writemask;
     sgl_enable_extra extra; /* alpha test, blend, logic op */
     sgl_fragops_color_attr fragops; /* alpha test, blend, logic op state (api_fragment.c) */
 } color_attr;
@@ -255,6 +258,9 @@ static void save_color(const sgl_context *ctx, void *out)
     memcpy(s->clear, ctx->clear_color, sizeof s->clear);
     memcpy(s->mask, ctx->color_mask, sizeof s->mask);
     s->dither = ctx->dither;
+    s->draw_buffer = ctx->draw_buffer;
+    s->clear_index = ctx->clear_index;
+    s->index_writemask = ctx->index_writemask;
     sgl_enable_extra_save(ctx, &s->extra);
     sgl_fragops_save_color(ctx, &s->fragops);
 }
@@ -265,6 +271,9 @@ static bool restore_color(sgl_context *ctx, const void *in)
     memcpy(ctx->clear_color, s->clear, sizeof s->clear);
     memcpy(ctx->color_mask, s->mask, sizeof s->mask);
     ctx->dither = s->dither;
+    ctx->draw_buffer = s->draw_buffer;
+    ctx->clear_index = s->clear_index;
+    ctx->index_writemask = s->index_writemask;
     ctx->dirty |= SGL_DIRTY_RASTER;
     sgl_fragops_restore_color(ctx, &s->fragops);
     return sgl_enable_extra_restore(ctx, &s->extra, color_caps, COUNT(color_caps));
@@ -490,9 +499,9 @@ static bool restore_multisample(sgl_context *ctx, const void *in)
 
 #define GROUP(bit, type, name) { bit, sizeof(type), save_##name, restore_##name }
 
-/* Restore order is table order. Groups not listed (GL_PIXEL_MODE_BIT, GL_LIST_BIT,
- * GL_ACCUM_BUFFER_BIT) have no state yet: their bits are accepted and save nothing. A bit may
- * have several rows (GL_FOG_BIT: its enables and, from api_fragment.c, its parameters). */
+/* Restore order is table order. A group not listed (GL_LIST_BIT) has its bit accepted and
+ * saves nothing. A bit may have several rows (GL_FOG_BIT: its enables and, from api_fragment.c,
+ * its parameters). */
 static const group server_groups[] = {
     GROUP(GL_ENABLE_BIT, enable_attr, enable),
     GROUP(GL_CURRENT_BIT, current_attr, current),
@@ -515,7 +524,8 @@ static const group server_groups[] = {
     { GL_FOG_BIT, SGL_FRAGOPS_FOG_ATTR_SIZE, sgl_fragops_save_fog, sgl_fragops_restore_fog },
     { GL_POLYGON_STIPPLE_BIT, SGL_FRAGOPS_STIPPLE_ATTR_SIZE, sgl_fragops_save_stipple,
       sgl_fragops_restore_stipple },
-    /* api_pixels.c: raster position, pixel transfer and zoom, accumulation clear value */
+    /* api_pixels.c: raster position, pixel transfer, zoom, pixel maps and read buffer,
+     * accumulation clear value */
     { GL_CURRENT_BIT, sizeof(struct sgl_raster_pos), sgl_pixels_save_raster,
       sgl_pixels_restore_raster },
     { GL_PIXEL_MODE_BIT, sizeof(struct sgl_pixel_transfer), sgl_pixels_save_mode,

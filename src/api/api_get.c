@@ -211,9 +211,10 @@ static int query(const sgl_context *ctx, GLenum pname, double *v, conv *cls)
     case GL_DEPTH_CLEAR_VALUE: *cls = CONV_NORM; v[0] = ctx->clear_depth; return 1;
     case GL_STENCIL_CLEAR_VALUE: v[0] = ctx->clear_stencil; return 1;
     /* Buffer selection (alpha test and logic op: sgl_fragops_get above). */
-    /* OSMesa buffers are single-buffered: the front buffer is the one drawn and read. */
-    case GL_DRAW_BUFFER: v[0] = GL_FRONT; return 1;
-    case GL_READ_BUFFER: v[0] = GL_FRONT; return 1;
+    /* The names given to glDrawBuffer (GL_READ_BUFFER: sgl_pixels_get above). */
+    case GL_DRAW_BUFFER: v[0] = ctx->draw_buffer; return 1;
+    case GL_INDEX_CLEAR_VALUE: v[0] = ctx->clear_index; return 1;
+    case GL_INDEX_WRITEMASK: v[0] = ctx->index_writemask; return 1;
     case GL_RENDER_MODE: v[0] = GL_RENDER; return 1;
 
     /* Hints (table 6.23) */

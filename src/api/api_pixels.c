@@ -29,6 +29,9 @@ void GLAPIENTRY glClear(GLbitfield mask)
      * in both modes too. */
     if (ctx->render_mode != GL_RENDER)
         return;
+    /* glDrawBuffer(GL_NONE): no colour buffer is cleared; depth, stencil and accumulation are. */
+    if (ctx->draw_buffer == GL_NONE)
+        mask &= ~(GLbitfield)GL_COLOR_BUFFER_BIT;
     sgl_fb_clear(ctx, mask);
 }
 
@@ -83,6 +86,12 @@ static void transfer_values(const sgl_context *ctx, sgl_pixel_value *v, int n)
     }
 }
 
+static bool is_color_format(GLenum format)
+{
+    return format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX &&
+           format != GL_COLOR_INDEX;
+}
+
 void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                              GLenum type, GLvoid *pixels)
 {
@@ -104,6 +113,12 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
         sgl_error(ctx, GL_INVALID_OPERATION);
         return;
     }
+    /* Colour from glReadBuffer(GL_NONE): no source buffer (GL 3.0 and Mesa: an error even for an
+     * empty rectangle). */
+    if (is_color_format(format) && ctx->pixel.read_buffer == GL_NONE) {
+        sgl_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
     if (width == 0 || height == 0 || !pixels)
         return;
 
@@ -117,7 +132,8 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
     const sgl_pixel_store *ps = &ctx->pack;
     bool transfer = format == GL_DEPTH_COMPONENT ? sgl_pixel_transfer_depth_active(ctx)
                     : format == GL_STENCIL_INDEX
-                        ? ctx->pixel.index_shift != 0 || ctx->pixel.index_offset != 0
+                        ? ctx->pixel.index_shift != 0 || ctx->pixel.index_offset != 0 ||
+                              ctx->pixel.map_stencil
                         : sgl_pixel_transfer_rgba_active(ctx);
     bool fast = format == GL_RGBA && type == GL_UNSIGNED_BYTE && ctx->fb.bytes_per_pixel == 4 &&
                 !transfer;
@@ -149,7 +165,7 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
                 sgl_fb_read_stencil(ctx, (int)wx, (int)wy, n, 1, st);
                 for (int i = 0; i < n; i++)
                     idx[i] = st[i];
-                sgl_pixel_transfer_index(ctx, idx, (size_t)n);
+                sgl_pixel_transfer_stencil(ctx, idx, (size_t)n);
                 for (int i = 0; i < n; i++) {
                     v[i] = sgl_pixel_value_f((float)idx[i]);
                     v[i].u32 = idx[i];
@@ -193,9 +209,8 @@ void GLAPIENTRY glPixelTransferf(GLenum pname, GLfloat param)
     case GL_DEPTH_BIAS: p->depth_bias = param; break;
     case GL_INDEX_SHIFT: p->index_shift = trunc_int(param); break;
     case GL_INDEX_OFFSET: p->index_offset = trunc_int(param); break;
-    /* Pixel maps (glPixelMap) are not implemented: the flags are kept for glGet and the
-     * attribute stack, and the maps stay the one-entry identity-less defaults (colour indices
-     * map to 0); GL_MAP_COLOR / GL_MAP_STENCIL have no effect. */
+    /* The R_TO_R ... A_TO_A lookup of colour components and the S_TO_S lookup of stencil
+     * indices (pixel.c); colour indices always go through I_TO_* in an RGBA context. */
     case GL_MAP_COLOR: p->map_color = param != 0.0f; break;
     case GL_MAP_STENCIL: p->map_stencil = param != 0.0f; break;
     default: sgl_error(ctx, GL_INVALID_ENUM); return;
@@ -255,26 +270,24 @@ static void *image_alloc(sgl_context *ctx, size_t n, size_t s)
 }
 
 /* Words of the unpacked form of a w x h image of format (unpack_image below): 4 floats per
- * pixel for colour formats, 1 for depth and stencil (indices stored as their uint32 bits); 0
- * when that overflows. */
+ * pixel for colour formats, 1 for depth, stencil and colour indices (indices stored as their
+ * uint32 bits); 0 when that overflows. */
 static size_t image_words(GLenum format, size_t n)
 {
-    size_t per = format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX ? 1 : 4;
+    size_t per = is_color_format(format) ? 4 : 1;
     return n > SIZE_MAX / (per * sizeof(float)) ? 0 : n * per;
 }
 
-/* The image in client memory as values before pixel transfer: RGBA floats (colour indices
- * become RGBA through the GL_PIXEL_MAP_I_TO_* maps (spec 3.6.5), whose default is one entry of
- * 0: every index gives (0, 0, 0, 0), as in Mesa), depth floats, or stencil indices. */
+/* The image in client memory as values before pixel transfer: RGBA floats, depth floats, or
+ * stencil or colour indices (which become RGBA in draw_image, with the maps in effect when the
+ * rectangle is drawn). */
 static void unpack_image(const sgl_pixel_store *ps, int w, int h, GLenum format, GLenum type,
                          const void *pixels, void *out)
 {
     if (format == GL_DEPTH_COMPONENT)
         sgl_unpack_depth(ps, w, h, type, pixels, out);
-    else if (format == GL_STENCIL_INDEX)
+    else if (format == GL_STENCIL_INDEX || format == GL_COLOR_INDEX)
         sgl_unpack_index(ps, w, h, type, pixels, out);
-    else if (format == GL_COLOR_INDEX)
-        memset(out, 0, (size_t)w * (size_t)h * 4 * sizeof(float));
     else
         sgl_unpack_rgba(ps, w, h, format, type, pixels, out);
 }
@@ -292,21 +305,36 @@ static void draw_image(sgl_context *ctx, int width, int height, GLenum format, v
     r.y = raster_round(ctx->raster_pos.win[1]);
     r.zoom_x = ctx->pixel.zoom[0];
     r.zoom_y = ctx->pixel.zoom[1];
+    float *converted = NULL;
     if (format == GL_DEPTH_COMPONENT) {
         if (sgl_pixel_transfer_depth_active(ctx))
             sgl_pixel_transfer_depth(ctx, img, n);
         r.kind = SGL_PIXELS_DEPTH;
         r.depth = img;
     } else if (format == GL_STENCIL_INDEX) {
-        sgl_pixel_transfer_index(ctx, img, n);
+        sgl_pixel_transfer_stencil(ctx, img, n);
         r.kind = SGL_PIXELS_STENCIL;
         r.index = img;
+    } else if (format == GL_COLOR_INDEX) {
+        /* Spec 3.6.5: shift and offset, then (RGBA context) the I_TO_R/G/B/A lookup; scale,
+         * bias and GL_MAP_COLOR's component maps do not apply to these groups. */
+        converted = image_alloc(ctx, n, 4 * sizeof(float));
+        if (!converted)
+            return;
+        sgl_pixel_transfer_index(ctx, img, n);
+        sgl_pixel_index_to_rgba(ctx, img, converted, n);
+        for (size_t i = 0; i < 4 * n; i++)
+            converted[i] = converted[i] > 0.0f ? (converted[i] < 1.0f ? converted[i] : 1.0f)
+                                               : 0.0f;
+        r.kind = SGL_PIXELS_COLOR;
+        r.rgba = converted;
     } else {
         transfer_clamp_rgba(ctx, img, n);
         r.kind = SGL_PIXELS_COLOR;
         r.rgba = img;
     }
     sgl_pixels_draw(ctx, &r);
+    sgl_free(converted);
 }
 
 /* The checks of glDrawPixels that depend on the context, not on the arguments (they are made
@@ -456,8 +484,9 @@ void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
         sgl_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    if ((type == GL_DEPTH && !ctx->fb.depth) || (type == GL_STENCIL && !ctx->fb.stencil)) {
-        sgl_error(ctx, GL_INVALID_OPERATION);
+    if ((type == GL_DEPTH && !ctx->fb.depth) || (type == GL_STENCIL && !ctx->fb.stencil) ||
+        (type == GL_COLOR && ctx->pixel.read_buffer == GL_NONE)) {
+        sgl_error(ctx, GL_INVALID_OPERATION); /* GL_NONE read buffer: as Mesa and GL 3.0 */
         return;
     }
     if (!ctx->raster_pos.valid)
@@ -505,7 +534,7 @@ void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
         sgl_fb_read_stencil(ctx, (int)x0, (int)y0, w, h, st);
         for (size_t i = 0; i < n; i++)
             idx[i] = st[i];
-        sgl_pixel_transfer_index(ctx, idx, n);
+        sgl_pixel_transfer_stencil(ctx, idx, n);
         r.kind = SGL_PIXELS_STENCIL;
         r.index = idx;
     } else {
@@ -585,6 +614,12 @@ void GLAPIENTRY glAccum(GLenum op, GLfloat value)
         sgl_error(ctx, GL_INVALID_OPERATION);
         return;
     }
+    /* GL_ACCUM and GL_LOAD read the read buffer, GL_RETURN writes the draw buffer: with GL_NONE
+     * there is nothing to read or write (Mesa raises no error either) and the call does
+     * nothing. */
+    if (((op == GL_ACCUM || op == GL_LOAD) && ctx->pixel.read_buffer == GL_NONE) ||
+        (op == GL_RETURN && ctx->draw_buffer == GL_NONE))
+        return;
     sgl_accum(ctx, op, value);
 }
 
@@ -603,6 +638,148 @@ void GLAPIENTRY glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat a
     ctx->clear_accum[1] = clamp_pm1(green);
     ctx->clear_accum[2] = clamp_pm1(blue);
     ctx->clear_accum[3] = clamp_pm1(alpha);
+}
+
+/* ---- glPixelMap, glGetPixelMap -------------------------------------------------------------------- */
+
+/* The checks of glPixelMap (spec 3.6.3; order as Mesa: the size, then the map, then the power
+ * of two the index-addressed maps need). Returns the map's number (map - GL_PIXEL_MAP_I_TO_I),
+ * or -1 after recording the error. */
+static int pixel_map_check(sgl_context *ctx, GLenum map, GLsizei mapsize)
+{
+    if (mapsize < 1 || mapsize > SGL_MAX_PIXEL_MAP) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return -1;
+    }
+    if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return -1;
+    }
+    /* I_TO_I, S_TO_S and I_TO_R ... I_TO_A are addressed by index & (size - 1). Mesa 22.3
+     * exempts I_TO_I from this check; the specification does not. */
+    if (map <= GL_PIXEL_MAP_I_TO_A && (mapsize & (mapsize - 1)) != 0) {
+        sgl_error(ctx, GL_INVALID_VALUE);
+        return -1;
+    }
+    return (int)(map - GL_PIXEL_MAP_I_TO_I);
+}
+
+/* Store entry i of map m from a float (f) or, when is_int, an unsigned integer u of the type
+ * whose largest value is max (table 2.9: colour components u / max; indices u). */
+static void pixel_map_store(struct sgl_pixel_transfer *p, int m, int i, float f, bool is_int,
+                            uint32_t u, double max)
+{
+    enum { I_TO_I = 0, S_TO_S = 1 };
+    if (m == I_TO_I) {
+        p->map_i_to_i[i] = is_int ? (double)u : (double)f;
+    } else if (m == S_TO_S) {
+        /* Rounded to nearest (halves away from zero); NaN and huge values bounded so the
+         * conversion is defined. */
+        double d = is_int ? (double)u : (f == f ? (double)f : 0.0);
+        d = d > 1e15 ? 1e15 : d < -1e15 ? -1e15 : d;
+        p->map_s_to_s[i] = (int64_t)(d >= 0.0 ? floor(d + 0.5) : -floor(-d + 0.5));
+    } else {
+        p->map_color_tab[m - 2][i] = is_int ? (float)((double)u / max) : f;
+    }
+}
+
+static void pixel_map(GLenum map, GLsizei mapsize, const void *values, int kind)
+{
+    SGL_GET_CONTEXT(ctx);
+    SGL_SAVE(ctx, PixelMap, map, mapsize, values, kind);
+    SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
+    int m = pixel_map_check(ctx, map, mapsize);
+    if (m < 0 || !values)
+        return;
+    struct sgl_pixel_transfer *p = &ctx->pixel;
+    for (int i = 0; i < mapsize; i++) {
+        if (kind == SGL_PIXEL_MAP_FLOAT)
+            pixel_map_store(p, m, i, ((const GLfloat *)values)[i], false, 0, 0.0);
+        else if (kind == SGL_PIXEL_MAP_UINT)
+            pixel_map_store(p, m, i, 0.0f, true, ((const GLuint *)values)[i], 4294967295.0);
+        else
+            pixel_map_store(p, m, i, 0.0f, true, ((const GLushort *)values)[i], 65535.0);
+    }
+    p->map_size[m] = mapsize;
+    /* Read when pixels are transferred: nothing derived. */
+}
+
+void GLAPIENTRY glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values)
+{
+    pixel_map(map, mapsize, values, SGL_PIXEL_MAP_FLOAT);
+}
+
+void GLAPIENTRY glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values)
+{
+    pixel_map(map, mapsize, values, SGL_PIXEL_MAP_UINT);
+}
+
+void GLAPIENTRY glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values)
+{
+    pixel_map(map, mapsize, values, SGL_PIXEL_MAP_USHORT);
+}
+
+/* glGetPixelMap: entry i of map m as a double, and whether it is a colour component. */
+static double pixel_map_entry(const struct sgl_pixel_transfer *p, int m, int i, bool *color)
+{
+    *color = m >= 2;
+    if (m == 0)
+        return p->map_i_to_i[i];
+    if (m == 1)
+        return (double)p->map_s_to_s[i];
+    return p->map_color_tab[m - 2][i];
+}
+
+/* An entry for the integer getters (spec 6.1.3 with 6.1.2 and table 4.7): colour components
+ * clamped to [0,1] and mapped to round(c * max); indices rounded to the nearest integer; both
+ * limited to [0, max], the range of the unsigned type. */
+static double pixel_map_to_uint(double v, bool color, double max)
+{
+    if (!(v == v))
+        return 0.0;
+    if (color)
+        v = (v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0) * max;
+    v = floor(v + 0.5);
+    return v < 0.0 ? 0.0 : v > max ? max : v;
+}
+
+static void get_pixel_map(GLenum map, void *values, int kind)
+{
+    SGL_GET_CONTEXT(ctx);
+    SGL_CHECK_OUTSIDE_BEGIN_END(ctx);
+    if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) {
+        sgl_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (!values)
+        return;
+    const struct sgl_pixel_transfer *p = &ctx->pixel;
+    int m = (int)(map - GL_PIXEL_MAP_I_TO_I);
+    for (int i = 0; i < p->map_size[m]; i++) {
+        bool color;
+        double v = pixel_map_entry(p, m, i, &color);
+        if (kind == SGL_PIXEL_MAP_FLOAT)
+            ((GLfloat *)values)[i] = (GLfloat)v;
+        else if (kind == SGL_PIXEL_MAP_UINT)
+            ((GLuint *)values)[i] = (GLuint)pixel_map_to_uint(v, color, 4294967295.0);
+        else
+            ((GLushort *)values)[i] = (GLushort)pixel_map_to_uint(v, color, 65535.0);
+    }
+}
+
+void GLAPIENTRY glGetPixelMapfv(GLenum map, GLfloat *values)
+{
+    get_pixel_map(map, values, SGL_PIXEL_MAP_FLOAT);
+}
+
+void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint *values)
+{
+    get_pixel_map(map, values, SGL_PIXEL_MAP_UINT);
+}
+
+void GLAPIENTRY glGetPixelMapusv(GLenum map, GLushort *values)
+{
+    get_pixel_map(map, values, SGL_PIXEL_MAP_USHORT);
 }
 
 /* ---- glGet and the attribute stack -------------------------------------------------------------- */
@@ -655,14 +832,13 @@ int sgl_pixels_get(const sgl_context *ctx, GLenum pname, double *v, int *kind)
         *kind = SGL_GET_NORM;
         for (int i = 0; i < 4; i++) v[i] = ctx->clear_accum[i];
         return 4;
-    /* The pixel maps keep their initial one-entry size (glPixelMap is not implemented); the
-     * largest table Mesa accepts is 256 entries. */
     case GL_PIXEL_MAP_I_TO_I_SIZE: case GL_PIXEL_MAP_S_TO_S_SIZE: case GL_PIXEL_MAP_I_TO_R_SIZE:
     case GL_PIXEL_MAP_I_TO_G_SIZE: case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
     case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE: case GL_PIXEL_MAP_B_TO_B_SIZE:
     case GL_PIXEL_MAP_A_TO_A_SIZE:
-        *kind = SGL_GET_INT; v[0] = 1; return 1;
-    case GL_MAX_PIXEL_MAP_TABLE: *kind = SGL_GET_INT; v[0] = 256; return 1;
+        *kind = SGL_GET_INT; v[0] = p->map_size[pname - GL_PIXEL_MAP_I_TO_I_SIZE]; return 1;
+    case GL_MAX_PIXEL_MAP_TABLE: *kind = SGL_GET_INT; v[0] = SGL_MAX_PIXEL_MAP; return 1;
+    case GL_READ_BUFFER: *kind = SGL_GET_INT; v[0] = p->read_buffer; return 1;
     default: return 0;
     }
 }

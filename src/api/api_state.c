@@ -105,6 +105,73 @@ void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a)
     ctx->dirty |= SGL_DIRTY_RASTER;
 }
 
+/* Colour buffer names for glDrawBuffer / glReadBuffer (spec 4.2.1, 4.3.2). An OSMesa context
+ * has one colour buffer, the client's memory, and every name Mesa's single-buffered OSMesa
+ * accepts means that buffer (measured: GL_BACK, GL_BACK_LEFT and GL_FRONT_AND_BACK are accepted
+ * there and draw into it, so glDrawBuffer(GL_BACK) in a double-buffered GLUT window works).
+ * Returns GL_NO_ERROR for those and GL_NONE, GL_INVALID_OPERATION for names of buffers the
+ * context lacks (right buffers, GL_AUX0-3: GL_AUX_BUFFERS is 0), GL_INVALID_ENUM otherwise. */
+static GLenum color_buffer_error(GLenum buf)
+{
+    switch (buf) {
+    case GL_NONE: case GL_FRONT: case GL_BACK: case GL_LEFT: case GL_FRONT_LEFT:
+    case GL_BACK_LEFT: case GL_FRONT_AND_BACK:
+        return GL_NO_ERROR;
+    case GL_RIGHT: case GL_FRONT_RIGHT: case GL_BACK_RIGHT: case GL_AUX0: case GL_AUX1:
+    case GL_AUX2: case GL_AUX3:
+        return GL_INVALID_OPERATION;
+    default:
+        return GL_INVALID_ENUM;
+    }
+}
+
+void GLAPIENTRY glDrawBuffer(GLenum mode)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, DrawBuffer, mode);
+    GLenum err = color_buffer_error(mode);
+    if (err != GL_NO_ERROR) {
+        sgl_error(ctx, err);
+        return;
+    }
+    if (ctx->draw_buffer == mode)
+        return;
+    /* GL_NONE turns colour writes off: the fragment stage picks no colour write function. */
+    ctx->draw_buffer = mode;
+    ctx->dirty |= SGL_DIRTY_RASTER;
+}
+
+void GLAPIENTRY glReadBuffer(GLenum mode)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, ReadBuffer, mode);
+    GLenum err = color_buffer_error(mode);
+    if (err != GL_NO_ERROR) {
+        sgl_error(ctx, err);
+        return;
+    }
+    ctx->pixel.read_buffer = mode; /* read by the pixel commands: nothing derived */
+}
+
+/* Colour-index state, accepted in an RGBA context and without effect there (spec 4.2.2, 4.2.3):
+ * the clear index is kept as an integer (its fixed-point form with no fraction bits; Mesa
+ * truncates too: 3.7 reads back as 3), saturated to the GLint range. */
+void GLAPIENTRY glClearIndex(GLfloat c)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, ClearIndex, c);
+    ctx->clear_index = !(c == c) ? 0
+                       : c >= 2147483520.0f ? 2147483520
+                       : c <= -2147483520.0f ? -2147483520 : (GLint)c;
+}
+
+void GLAPIENTRY glIndexMask(GLuint mask)
+{
+    PRELUDE(ctx);
+    SGL_SAVE(ctx, IndexMask, mask);
+    ctx->index_writemask = mask;
+}
+
 void GLAPIENTRY glStencilMask(GLuint mask)
 {
     PRELUDE(ctx);

@@ -48,8 +48,8 @@ static bool is_depth_format(GLenum f)
     return f == GL_DEPTH_COMPONENT;
 }
 
-/* Formats a texture image may come in (spec 3.8.1: not COLOR_INDEX here, as colour-index
- * images are not supported, nor STENCIL_INDEX). */
+/* Formats a texture image may be returned in, and come in apart from GL_COLOR_INDEX
+ * (format_type_error); never GL_STENCIL_INDEX (spec 3.8.1). */
 static bool texture_format(GLenum f)
 {
     switch (f) {
@@ -70,6 +70,10 @@ static GLenum format_type_error(GLenum format, GLenum type)
     /* A stencil image matches no texture internal format: GL_INVALID_OPERATION, as Mesa. */
     if (format == GL_STENCIL_INDEX)
         return GL_INVALID_OPERATION;
+    /* Colour-index images become RGBA through the I_TO_* maps (spec 3.8.1); glGetTexImage
+     * cannot return them (texture_format). */
+    if (format == GL_COLOR_INDEX)
+        return GL_NO_ERROR;
     return texture_format(format) ? GL_NO_ERROR : GL_INVALID_ENUM;
 }
 
@@ -88,6 +92,17 @@ static float *unpack_image(sgl_context *ctx, int w, int h, GLenum format, GLenum
     if (depth) {
         sgl_unpack_depth(&ctx->unpack, w, h, type, pixels, buf);
         sgl_pixel_transfer_depth(ctx, buf, n);
+    } else if (format == GL_COLOR_INDEX) {
+        /* Indices, shifted and offset, then looked up in I_TO_R/G/B/A (spec 3.6.5). */
+        uint32_t *idx = sgl_malloc((n ? n : 1) * sizeof *idx);
+        if (!idx) {
+            sgl_free(buf);
+            return NULL;
+        }
+        sgl_unpack_index(&ctx->unpack, w, h, type, pixels, idx);
+        sgl_pixel_transfer_index(ctx, idx, n);
+        sgl_pixel_index_to_rgba(ctx, idx, buf, n);
+        sgl_free(idx);
     } else {
         sgl_unpack_rgba(&ctx->unpack, w, h, format, type, pixels, buf);
         if (sgl_pixel_transfer_rgba_active(ctx))
@@ -297,8 +312,11 @@ static void copy_tex_image(sgl_context *ctx, int dims, GLenum target_enum, GLint
     GLenum e = define_checks(level, (GLint)internalformat, W, H, border, dims, &f, &size_bad);
     if (e == GL_NO_ERROR && size_bad)
         e = GL_INVALID_VALUE;
-    /* A depth texture needs a depth buffer to copy from. */
+    /* A depth texture needs a depth buffer to copy from, a colour one a read buffer (GL 3.0:
+     * GL_NONE is GL_INVALID_OPERATION; Mesa 22.3 crashes). */
     if (e == GL_NO_ERROR && f.base == GL_DEPTH_COMPONENT && ctx->fb.depth_bits == 0)
+        e = GL_INVALID_OPERATION;
+    if (e == GL_NO_ERROR && f.base != GL_DEPTH_COMPONENT && ctx->pixel.read_buffer == GL_NONE)
         e = GL_INVALID_OPERATION;
     if (e != GL_NO_ERROR) {
         sgl_error(ctx, e);
@@ -334,6 +352,9 @@ static void copy_tex_sub_image(sgl_context *ctx, int dims, GLenum target_enum, G
     sgl_tex_image *img = NULL;
     GLenum e = sub_checks(ctx, target, level, xoff, yoff, w, h, &img);
     if (e == GL_NO_ERROR && img->base_format == GL_DEPTH_COMPONENT && ctx->fb.depth_bits == 0)
+        e = GL_INVALID_OPERATION;
+    if (e == GL_NO_ERROR && img->base_format != GL_DEPTH_COMPONENT &&
+        ctx->pixel.read_buffer == GL_NONE)
         e = GL_INVALID_OPERATION;
     if (e != GL_NO_ERROR) {
         sgl_error(ctx, e);
@@ -1276,14 +1297,14 @@ GLenum sgl_tex_list_image(sgl_context *ctx, int dims, bool sub, GLenum target, G
     GLenum e = format_type_error(format, type);
     if (e != GL_NO_ERROR)
         return e;
-    *stored_format = is_depth_format(format) ? GL_DEPTH_COMPONENT : GL_RGBA;
+    *stored_format = is_depth_format(format) || format == GL_COLOR_INDEX ? format : GL_RGBA;
     if (dims == 1)
         h = 1;
     /* Sizes the call will refuse store nothing: the replay raises the error. */
     if (!pixels || w <= 0 || h <= 0 || w > SGL_MAX_TEXTURE_SIZE + 2 ||
         h > SGL_MAX_TEXTURE_SIZE + 2)
         return GL_NO_ERROR;
-    *words = (size_t)w * (size_t)h * (is_depth_format(format) ? 1 : 4);
+    *words = (size_t)w * (size_t)h * (is_depth_format(format) || format == GL_COLOR_INDEX ? 1 : 4);
     return GL_NO_ERROR;
 }
 
@@ -1294,6 +1315,8 @@ void sgl_tex_list_unpack(sgl_context *ctx, GLsizei w, GLsizei h, GLenum format, 
      * replay passes the values through glTexImage again (Mesa keeps the same order). */
     if (is_depth_format(format))
         sgl_unpack_depth(&ctx->unpack, w, h, type, pixels, out);
+    else if (format == GL_COLOR_INDEX) /* the indices' uint32 bits in the float words */
+        sgl_unpack_index(&ctx->unpack, w, h, type, pixels, (uint32_t *)out);
     else
         sgl_unpack_rgba(&ctx->unpack, w, h, format, type, pixels, out);
 }
@@ -1305,11 +1328,13 @@ void sgl_tex_list_replay(sgl_context *ctx, int kind, GLenum target, GLint level,
     sgl_pixel_store saved = ctx->unpack;
     memset(&ctx->unpack, 0, sizeof ctx->unpack);
     ctx->unpack.alignment = 4; /* float rows are always 4-byte aligned */
+    /* Colour indices were stored as 32-bit integers (sgl_tex_list_unpack). */
+    GLenum type = format == GL_COLOR_INDEX ? GL_UNSIGNED_INT : GL_FLOAT;
     switch (kind) {
-    case 0: glTexImage1D(target, level, a, w, border, format, GL_FLOAT, pixels); break;
-    case 1: glTexImage2D(target, level, a, w, h, border, format, GL_FLOAT, pixels); break;
-    case 2: glTexSubImage1D(target, level, a, w, format, GL_FLOAT, pixels); break;
-    default: glTexSubImage2D(target, level, a, b, w, h, format, GL_FLOAT, pixels); break;
+    case 0: glTexImage1D(target, level, a, w, border, format, type, pixels); break;
+    case 1: glTexImage2D(target, level, a, w, h, border, format, type, pixels); break;
+    case 2: glTexSubImage1D(target, level, a, w, format, type, pixels); break;
+    default: glTexSubImage2D(target, level, a, b, w, h, format, type, pixels); break;
     }
     ctx->unpack = saved;
 }
