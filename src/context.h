@@ -283,7 +283,7 @@ typedef struct sgl_context {
     /* Pixel store (client state) */
     sgl_pixel_store pack, unpack;
 
-    /* Pixel transfer and zoom, pixel maps, read buffer (GL_PIXEL_MODE_BIT; pixel.c, pixels.c) */
+    /* Pixel transfer and zoom, read buffer (GL_PIXEL_MODE_BIT; pixel.c, pixels.c) */
     struct sgl_pixel_transfer {
         float scale[4], bias[4]; /* GL_RED/GREEN/BLUE/ALPHA_SCALE (1) and _BIAS (0) */
         float depth_scale, depth_bias; /* GL_DEPTH_SCALE (1), GL_DEPTH_BIAS (0) */
@@ -292,17 +292,21 @@ typedef struct sgl_context {
         float zoom[2];           /* glPixelZoom x, y (1, 1) */
         GLenum read_buffer;      /* GL_READ_BUFFER as named (GL_FRONT); GL_NONE: no colour
                                     source (api_state.c) */
-        /* glPixelMap tables (spec 3.6.3), each 1 entry of 0 initially. Sizes are indexed by
-         * map - GL_PIXEL_MAP_I_TO_I; the index-addressed maps (I_TO_*, S_TO_S) have 2^n
-         * entries. Colour maps (I_TO_R/G/B/A, R_TO_R ... A_TO_A: color[map - I_TO_R]) keep
-         * components as given, clamped only when used; colour indices (I_TO_I) are fixed point
-         * of unspecified precision, kept as double (exact for every 32-bit integer); stencil
-         * indices (S_TO_S) are integers, floats rounded to nearest when specified. */
-        GLint map_size[10];
-        float map_color_tab[8][SGL_MAX_PIXEL_MAP];
-        double map_i_to_i[SGL_MAX_PIXEL_MAP];
-        int64_t map_s_to_s[SGL_MAX_PIXEL_MAP];
     } pixel;
+
+    /* glPixelMap tables (spec 3.6.3; pixel.c, api_pixels.c), each 1 entry of 0 initially. In no
+     * attribute group (spec table 6.18; Mesa agrees). Sizes are indexed by map -
+     * GL_PIXEL_MAP_I_TO_I; the index-addressed maps (I_TO_*, S_TO_S) have 2^n entries. Colour
+     * maps (I_TO_R/G/B/A, R_TO_R ... A_TO_A: color[map - GL_PIXEL_MAP_I_TO_R]) keep components
+     * as given, clamped only when used; colour indices (I_TO_I) are fixed point of unspecified
+     * precision, kept as double (exact for every 32-bit integer); stencil indices (S_TO_S) are
+     * integers, floats rounded to nearest when specified. */
+    struct sgl_pixel_maps {
+        GLint size[10];
+        float color[8][SGL_MAX_PIXEL_MAP];
+        double i_to_i[SGL_MAX_PIXEL_MAP];
+        int64_t s_to_s[SGL_MAX_PIXEL_MAP];
+    } pixel_maps;
 
     /* Current raster position (GL_CURRENT_BIT; api_raster.c) */
     struct sgl_raster_pos {

@@ -522,11 +522,10 @@ void sgl_pixel_state_init(sgl_context *ctx)
     p->zoom[0] = p->zoom[1] = 1.0f;
     p->read_buffer = GL_FRONT;
     /* Every map: one entry of 0 (spec table 3.3). */
+    struct sgl_pixel_maps *pm = &ctx->pixel_maps;
+    memset(pm, 0, sizeof *pm);
     for (int m = 0; m < 10; m++)
-        p->map_size[m] = 1;
-    memset(p->map_color_tab, 0, sizeof p->map_color_tab);
-    memset(p->map_i_to_i, 0, sizeof p->map_i_to_i);
-    memset(p->map_s_to_s, 0, sizeof p->map_s_to_s);
+        pm->size[m] = 1;
 
     /* Raster position (table 6.5): window origin, valid, colour white, texcoords (0,0,0,1). */
     struct sgl_raster_pos *r = &ctx->raster_pos;
@@ -577,9 +576,10 @@ void sgl_pixel_transfer_rgba(const sgl_context *ctx, float *rgba, size_t n)
         return;
     /* R_TO_R, G_TO_G, B_TO_B, A_TO_A: after scale and bias, each component clamped, then
      * replaced by its table entry (clamped later, in the final conversion, as any component). */
+    const struct sgl_pixel_maps *pm = &ctx->pixel_maps;
     for (int c = 0; c < 4; c++) {
-        const float *tab = p->map_color_tab[4 + c];
-        int size = p->map_size[GL_PIXEL_MAP_R_TO_R - GL_PIXEL_MAP_I_TO_I + c];
+        const float *tab = pm->color[4 + c];
+        int size = pm->size[GL_PIXEL_MAP_R_TO_R - GL_PIXEL_MAP_I_TO_I + c];
         for (size_t i = 0; i < n; i++)
             rgba[4 * i + c] = tab[map_address(rgba[4 * i + c], size)];
     }
@@ -587,13 +587,13 @@ void sgl_pixel_transfer_rgba(const sgl_context *ctx, float *rgba, size_t n)
 
 void sgl_pixel_index_to_rgba(const sgl_context *ctx, const uint32_t *idx, float *rgba, size_t n)
 {
-    const struct sgl_pixel_transfer *p = &ctx->pixel;
+    const struct sgl_pixel_maps *pm = &ctx->pixel_maps;
     /* Spec 3.6.5 "Color index lookup": the index, ANDed with 2^n - 1 for a table of 2^n entries,
      * addresses I_TO_R, I_TO_G, I_TO_B and I_TO_A. Indices are integers here (no fraction bits
      * survive unpacking), so the spec's rounding to the nearest integer changes nothing. */
     for (int c = 0; c < 4; c++) {
-        const float *tab = p->map_color_tab[c];
-        uint32_t mask = (uint32_t)p->map_size[GL_PIXEL_MAP_I_TO_R - GL_PIXEL_MAP_I_TO_I + c] - 1u;
+        const float *tab = pm->color[c];
+        uint32_t mask = (uint32_t)pm->size[GL_PIXEL_MAP_I_TO_R - GL_PIXEL_MAP_I_TO_I + c] - 1u;
         for (size_t i = 0; i < n; i++)
             rgba[4 * i + c] = tab[idx[i] & mask];
     }
@@ -630,8 +630,8 @@ void sgl_pixel_transfer_stencil(const sgl_context *ctx, uint32_t *idx, size_t n)
     /* "Stencil index lookup": the index ANDed with 2^n - 1 addresses S_TO_S; entries are stored
      * as 64-bit integers and become the index modulo 2^32 (two's complement for negative ones),
      * which the buffer's own mask then reduces to its bits. */
-    const struct sgl_pixel_transfer *p = &ctx->pixel;
-    uint32_t mask = (uint32_t)p->map_size[GL_PIXEL_MAP_S_TO_S - GL_PIXEL_MAP_I_TO_I] - 1u;
+    const struct sgl_pixel_maps *pm = &ctx->pixel_maps;
+    uint32_t mask = (uint32_t)pm->size[GL_PIXEL_MAP_S_TO_S - GL_PIXEL_MAP_I_TO_I] - 1u;
     for (size_t i = 0; i < n; i++)
-        idx[i] = (uint32_t)(uint64_t)p->map_s_to_s[idx[i] & mask];
+        idx[i] = (uint32_t)(uint64_t)pm->s_to_s[idx[i] & mask];
 }

@@ -666,20 +666,20 @@ static int pixel_map_check(sgl_context *ctx, GLenum map, GLsizei mapsize)
 
 /* Store entry i of map m from a float (f) or, when is_int, an unsigned integer u of the type
  * whose largest value is max (table 2.9: colour components u / max; indices u). */
-static void pixel_map_store(struct sgl_pixel_transfer *p, int m, int i, float f, bool is_int,
+static void pixel_map_store(struct sgl_pixel_maps *p, int m, int i, float f, bool is_int,
                             uint32_t u, double max)
 {
     enum { I_TO_I = 0, S_TO_S = 1 };
     if (m == I_TO_I) {
-        p->map_i_to_i[i] = is_int ? (double)u : (double)f;
+        p->i_to_i[i] = is_int ? (double)u : (double)f;
     } else if (m == S_TO_S) {
         /* Rounded to nearest (halves away from zero); NaN and huge values bounded so the
          * conversion is defined. */
         double d = is_int ? (double)u : (f == f ? (double)f : 0.0);
         d = d > 1e15 ? 1e15 : d < -1e15 ? -1e15 : d;
-        p->map_s_to_s[i] = (int64_t)(d >= 0.0 ? floor(d + 0.5) : -floor(-d + 0.5));
+        p->s_to_s[i] = (int64_t)(d >= 0.0 ? floor(d + 0.5) : -floor(-d + 0.5));
     } else {
-        p->map_color_tab[m - 2][i] = is_int ? (float)((double)u / max) : f;
+        p->color[m - 2][i] = is_int ? (float)((double)u / max) : f;
     }
 }
 
@@ -691,7 +691,7 @@ static void pixel_map(GLenum map, GLsizei mapsize, const void *values, int kind)
     int m = pixel_map_check(ctx, map, mapsize);
     if (m < 0 || !values)
         return;
-    struct sgl_pixel_transfer *p = &ctx->pixel;
+    struct sgl_pixel_maps *p = &ctx->pixel_maps;
     for (int i = 0; i < mapsize; i++) {
         if (kind == SGL_PIXEL_MAP_FLOAT)
             pixel_map_store(p, m, i, ((const GLfloat *)values)[i], false, 0, 0.0);
@@ -700,7 +700,7 @@ static void pixel_map(GLenum map, GLsizei mapsize, const void *values, int kind)
         else
             pixel_map_store(p, m, i, 0.0f, true, ((const GLushort *)values)[i], 65535.0);
     }
-    p->map_size[m] = mapsize;
+    p->size[m] = mapsize;
     /* Read when pixels are transferred: nothing derived. */
 }
 
@@ -720,25 +720,29 @@ void GLAPIENTRY glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *value
 }
 
 /* glGetPixelMap: entry i of map m as a double, and whether it is a colour component. */
-static double pixel_map_entry(const struct sgl_pixel_transfer *p, int m, int i, bool *color)
+static double pixel_map_entry(const struct sgl_pixel_maps *p, int m, int i, bool *color)
 {
     *color = m >= 2;
     if (m == 0)
-        return p->map_i_to_i[i];
+        return p->i_to_i[i];
     if (m == 1)
-        return (double)p->map_s_to_s[i];
-    return p->map_color_tab[m - 2][i];
+        return (double)p->s_to_s[i];
+    return p->color[m - 2][i];
 }
 
 /* An entry for the integer getters (spec 6.1.3 with 6.1.2 and table 4.7): colour components
- * clamped to [0,1] and mapped to round(c * max); indices rounded to the nearest integer; both
- * limited to [0, max], the range of the unsigned type. */
+ * clamped to [0,1] and mapped to c * max, which table 4.7 leaves unrounded: as Mesa, GLuint
+ * truncates the double product (0.25 gives 1073741823) and GLushort rounds the float product
+ * to nearest even (0.25 gives 16384, 0.3 gives 19660); indices rounded to the nearest integer;
+ * all limited to [0, max], the range of the unsigned type. */
 static double pixel_map_to_uint(double v, bool color, double max)
 {
     if (!(v == v))
         return 0.0;
-    if (color)
-        v = (v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0) * max;
+    if (color) {
+        v = v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+        return max > 65535.0 ? trunc(v * max) : (double)lrintf((float)v * 65535.0f);
+    }
     v = floor(v + 0.5);
     return v < 0.0 ? 0.0 : v > max ? max : v;
 }
@@ -753,9 +757,9 @@ static void get_pixel_map(GLenum map, void *values, int kind)
     }
     if (!values)
         return;
-    const struct sgl_pixel_transfer *p = &ctx->pixel;
+    const struct sgl_pixel_maps *p = &ctx->pixel_maps;
     int m = (int)(map - GL_PIXEL_MAP_I_TO_I);
-    for (int i = 0; i < p->map_size[m]; i++) {
+    for (int i = 0; i < p->size[m]; i++) {
         bool color;
         double v = pixel_map_entry(p, m, i, &color);
         if (kind == SGL_PIXEL_MAP_FLOAT)
@@ -836,7 +840,8 @@ int sgl_pixels_get(const sgl_context *ctx, GLenum pname, double *v, int *kind)
     case GL_PIXEL_MAP_I_TO_G_SIZE: case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
     case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE: case GL_PIXEL_MAP_B_TO_B_SIZE:
     case GL_PIXEL_MAP_A_TO_A_SIZE:
-        *kind = SGL_GET_INT; v[0] = p->map_size[pname - GL_PIXEL_MAP_I_TO_I_SIZE]; return 1;
+        *kind = SGL_GET_INT; v[0] = ctx->pixel_maps.size[pname - GL_PIXEL_MAP_I_TO_I_SIZE];
+        return 1;
     case GL_MAX_PIXEL_MAP_TABLE: *kind = SGL_GET_INT; v[0] = SGL_MAX_PIXEL_MAP; return 1;
     case GL_READ_BUFFER: *kind = SGL_GET_INT; v[0] = p->read_buffer; return 1;
     default: return 0;
