@@ -32,6 +32,8 @@ set(SGL_ERRORS_GROUPS
   attrib_stack
   osmesa_api
   errors_select
+  errors_buffers
+  errors_pixel_maps
 )
 
 function(sgl_errors_program target group)
