@@ -253,7 +253,15 @@ static void color_buffer_bit(void)
     glEnable(GL_COLOR_LOGIC_OP);
     glLogicOp(GL_XOR);
     glDisable(GL_DITHER);
+    glDrawBuffer(GL_BACK);
+    glClearIndex(5);
+    glIndexMask(0x0f);
+    glReadBuffer(GL_BACK); /* GL_PIXEL_MODE_BIT: not restored here */
     CHECK_ERR(GL_NO_ERROR, glPushAttrib(GL_COLOR_BUFFER_BIT));
+    glDrawBuffer(GL_NONE);
+    glClearIndex(0);
+    glIndexMask(0xff);
+    glReadBuffer(GL_FRONT);
     glClearColor(0, 0, 0, 0);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_ALPHA_TEST);
@@ -273,8 +281,14 @@ static void color_buffer_bit(void)
     CHECK_GETI(GL_LOGIC_OP_MODE, GL_XOR);
     CHECK_ENABLED(GL_DITHER, GL_FALSE);
     CHECK_ENABLED(GL_BLEND, GL_FALSE);
-    CHECK_GETI(GL_DRAW_BUFFER, GL_FRONT);
+    CHECK_GETI(GL_DRAW_BUFFER, GL_BACK);
+    CHECK_GETI(GL_INDEX_CLEAR_VALUE, 5);
+    CHECK_GETI(GL_INDEX_WRITEMASK, 0x0f);
+    CHECK_GETI(GL_READ_BUFFER, GL_FRONT);
     CHECK_GETI(GL_DEPTH_WRITEMASK, GL_FALSE);
+    glDrawBuffer(GL_FRONT);
+    glClearIndex(0);
+    glIndexMask(0xffffffffu);
     glClearColor(0, 0, 0, 0);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDisable(GL_ALPHA_TEST);

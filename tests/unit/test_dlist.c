@@ -511,6 +511,55 @@ static void test_stipple_replay(void)
     glPolygonStipple(pat);
 }
 
+/* glDrawBuffer, glClearIndex and glPixelMap replay; a colour-index glDrawPixels and glTexImage
+ * in a list keep their indices, which become RGBA through the maps in effect when the list runs
+ * (spec 5.4: pixel transfer happens at execution). */
+static void test_pixel_state_replay(void)
+{
+    static const GLubyte idx[2] = { 1, 2 };
+    GLfloat red[2] = { 0.2f, 0.6f };
+    GLuint list = glGenLists(2);
+    glNewList(list, GL_COMPILE);
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 2, red);
+    glDrawBuffer(GL_NONE);
+    glClearIndex(6);
+    glEndList();
+    red[0] = 1.0f; /* the list keeps its copy */
+    glNewList(list + 1, GL_COMPILE);
+    glWindowPos2i(2, 2);
+    glDrawPixels(2, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, idx);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 1, 0, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, idx);
+    glEndList();
+    CHECK(geti(GL_PIXEL_MAP_I_TO_R_SIZE) == 1 && geti(GL_DRAW_BUFFER) == GL_FRONT);
+    glCallList(list);
+    CHECK(geti(GL_PIXEL_MAP_I_TO_R_SIZE) == 2 && geti(GL_DRAW_BUFFER) == GL_NONE &&
+          geti(GL_INDEX_CLEAR_VALUE) == 6);
+    GLfloat back[2];
+    glGetPixelMapfv(GL_PIXEL_MAP_I_TO_R, back);
+    CHECK(back[0] == 0.2f && back[1] == 0.6f);
+    glDrawBuffer(GL_FRONT);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    /* Replayed with the maps of now: index 1 -> 0.6, index 2 & 1 = 0 -> 0.2. */
+    glCallList(list + 1);
+    glFinish();
+    CHECK(pixel(2, 2)[0] == 153 && pixel(3, 2)[0] == 51 && pixel(2, 2)[1] == 0);
+    GLubyte tex[8];
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
+    CHECK(tex[0] == 153 && tex[4] == 51);
+    static const GLfloat one[2] = { 1.0f, 1.0f };
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 2, one);
+    glCallList(list + 1);
+    glFinish();
+    CHECK(pixel(2, 2)[0] == 255 && pixel(3, 2)[0] == 255);
+    CHECK(glGetError() == GL_NO_ERROR);
+    static const GLfloat zero[1] = { 0 };
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 1, zero);
+    glClearIndex(0);
+    glDeleteLists(list, 2);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
 static void test_out_of_memory(void)
 {
     GLuint l = glGenLists(1);
@@ -584,6 +633,7 @@ int main(void)
     test_draw_replay();
     test_clear_replay();
     test_stipple_replay();
+    test_pixel_state_replay();
     test_out_of_memory();
     test_out_of_memory_names();
     CHECK(glGetError() == GL_NO_ERROR);

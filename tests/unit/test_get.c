@@ -194,6 +194,28 @@ static void test_bool_int_enum(void)
     CHECKF(bv[0] == GL_FALSE && bv[1] == GL_TRUE, "%d %d", bv[0], bv[1]);
     glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE, fv);
     CHECKF(fv[0] == 1.0f && fv[1] == SGL_MAX_POINT_SIZE, "%g %g", (double)fv[0], (double)fv[1]);
+    /* Buffer names are enums, exact in every getter; the index clear value and write mask are
+     * integers; GL_INDEX_MODE is false in an RGBA context. */
+    glDrawBuffer(GL_BACK_LEFT);
+    glReadBuffer(GL_FRONT_AND_BACK);
+    glGetFloatv(GL_DRAW_BUFFER, fv);
+    glGetFloatv(GL_READ_BUFFER, fv + 1);
+    CHECKF(fv[0] == (float)GL_BACK_LEFT && fv[1] == (float)GL_FRONT_AND_BACK, "%g %g",
+           (double)fv[0], (double)fv[1]);
+    glDrawBuffer(GL_NONE);
+    glGetBooleanv(GL_DRAW_BUFFER, bv);
+    CHECK(bv[0] == GL_FALSE);
+    glDrawBuffer(GL_FRONT);
+    glReadBuffer(GL_FRONT);
+    glClearIndex(-4.9f);
+    glIndexMask(0x80000001u);
+    glGetIntegerv(GL_INDEX_CLEAR_VALUE, iv);
+    glGetIntegerv(GL_INDEX_WRITEMASK, iv + 1);
+    glGetBooleanv(GL_INDEX_MODE, bv);
+    CHECKF(iv[0] == -4 && (GLuint)iv[1] == 0x80000001u && bv[0] == GL_FALSE, "%d %x %d", iv[0],
+           (unsigned)iv[1], bv[0]);
+    glClearIndex(0);
+    glIndexMask(0xffffffffu);
     EXPECT_ERROR(GL_NO_ERROR);
 }
 
