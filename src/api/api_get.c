@@ -214,7 +214,11 @@ static int query(const sgl_context *ctx, GLenum pname, double *v, conv *cls)
     /* The names given to glDrawBuffer (GL_READ_BUFFER: sgl_pixels_get above). */
     case GL_DRAW_BUFFER: v[0] = ctx->draw_buffer; return 1;
     case GL_INDEX_CLEAR_VALUE: v[0] = ctx->clear_index; return 1;
-    case GL_INDEX_WRITEMASK: v[0] = ctx->index_writemask; return 1;
+    /* Read as a signed integer by every getter, as Mesa (all ones: -1, also as float). */
+    case GL_INDEX_WRITEMASK:
+        v[0] = ctx->index_writemask > 0x7fffffffu ? (double)ctx->index_writemask - 4294967296.0
+                                                  : (double)ctx->index_writemask;
+        return 1;
     case GL_RENDER_MODE: v[0] = GL_RENDER; return 1;
 
     /* Hints (table 6.23) */
