@@ -2870,9 +2870,53 @@ static const GLenum transfer_names[] = {
 static const GLenum copy_types[] = {GL_COLOR, GL_DEPTH, GL_STENCIL};
 static const GLenum accum_ops[] = {GL_ACCUM, GL_LOAD, GL_RETURN, GL_MULT, GL_ADD};
 
+/* Colour buffer names, valid and not (glDrawBuffer, glReadBuffer). */
+static const GLenum buffer_names[] = {
+    GL_NONE, GL_FRONT, GL_BACK, GL_LEFT, GL_RIGHT, GL_FRONT_LEFT, GL_FRONT_RIGHT, GL_BACK_LEFT,
+    GL_BACK_RIGHT, GL_FRONT_AND_BACK, GL_AUX0, GL_AUX3,
+};
+
+/* glPixelMap{fv,uiv,usv} from client arrays of exactly mapsize values (any read outside is
+ * caught) and glGetPixelMap into a table of GL_MAX_PIXEL_MAP_TABLE values (any write outside
+ * is caught), with random maps, sizes and values. */
+static void op_pixel_map(fz *f)
+{
+    GLenum map = chance(f, 90) ? (GLenum)range(f, GL_PIXEL_MAP_I_TO_I, GL_PIXEL_MAP_A_TO_A)
+                               : (GLenum)any_int(f);
+    int kind = range(f, 0, 2);
+    if (chance(f, 30)) {
+        uint8_t *out = alloc_guarded(256 * 4);
+        if (kind == 0)
+            CALL(f, glGetPixelMapfv(map, (GLfloat *)out), "glGetPixelMapfv(%s, out)", E(map));
+        else if (kind == 1)
+            CALL(f, glGetPixelMapuiv(map, (GLuint *)out), "glGetPixelMapuiv(%s, out)", E(map));
+        else
+            CALL(f, glGetPixelMapusv(map, (GLushort *)out), "glGetPixelMapusv(%s, out)", E(map));
+        check_guard(f, out, 256 * 4, "glGetPixelMap destination");
+        free(out);
+        return;
+    }
+    int size = chance(f, 60) ? 1 << range(f, 0, 8) : chance(f, 70) ? range(f, -2, 300)
+                                                                    : any_int(f);
+    size_t bytes = (size >= 1 && size <= 256 ? (size_t)size : 1) * (kind == 2 ? 2 : 4);
+    uint8_t *v = alloc_guarded(bytes);
+    fill(f, v, bytes);
+    if (kind == 0)
+        CALL(f, glPixelMapfv(map, size, (const GLfloat *)v), "glPixelMapfv(%s, %d, v)", E(map),
+             size);
+    else if (kind == 1)
+        CALL(f, glPixelMapuiv(map, size, (const GLuint *)v), "glPixelMapuiv(%s, %d, v)", E(map),
+             size);
+    else
+        CALL(f, glPixelMapusv(map, size, (const GLushort *)v), "glPixelMapusv(%s, %d, v)",
+             E(map), size);
+    check_guard(f, v, bytes, "glPixelMap source");
+    free(v);
+}
+
 static void op_pixels(fz *f)
 {
-    switch (range(f, 0, 9)) {
+    switch (range(f, 0, 11)) {
     case 0: {
         float v[4] = {(float)coord(f), (float)coord(f), (float)coord(f), (float)wcoord(f)};
         int iv[4] = {range(f, -3, 3), range(f, -3, 3), range(f, -3, 3), range(f, -1, 3)};
@@ -2995,6 +3039,27 @@ static void op_pixels(fz *f)
         GLenum op = chance(f, 90) ? PICK(f, accum_ops) : PICK_ENUM(f, accum_ops);
         float v = chance(f, 80) ? (float)range(f, -8, 8) / 4.0f : any_float(f);
         CALL(f, glAccum(op, v), "glAccum(%s, %g)", E(op), v);
+        break;
+    }
+    case 9:
+        op_pixel_map(f);
+        break;
+    case 10: {
+        GLenum buf = chance(f, 90) ? PICK(f, buffer_names) : PICK_ENUM(f, buffer_names);
+        switch (range(f, 0, 3)) {
+        case 0: CALL(f, glDrawBuffer(buf), "glDrawBuffer(%s)", E(buf)); break;
+        case 1: CALL(f, glReadBuffer(buf), "glReadBuffer(%s)", E(buf)); break;
+        case 2: {
+            float c = chance(f, 80) ? (float)range(f, -4, 300) : any_float(f);
+            CALL(f, glClearIndex(c), "glClearIndex(%g)", c);
+            break;
+        }
+        default: {
+            GLuint m = (GLuint)any_int(f);
+            CALL(f, glIndexMask(m), "glIndexMask(%u)", m);
+            break;
+        }
+        }
         break;
     }
     default: {
@@ -3266,6 +3331,10 @@ static void sanity(fz *f)
         cc[k] = is565 || chance(f, 30) ? 255 * (int)below(f, 2) : (int)below(f, 256);
     MUST(f, glClearColor((float)cc[0] / 255.0f, (float)cc[1] / 255.0f, (float)cc[2] / 255.0f,
                          (float)cc[3] / 255.0f));
+    /* Clear into and read from the colour buffer, without component maps (api_pixels.c). */
+    MUST(f, glDrawBuffer(GL_FRONT));
+    MUST(f, glReadBuffer(GL_FRONT));
+    MUST(f, glPixelTransferi(GL_MAP_COLOR, GL_FALSE));
     MUST(f, glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT));
     uint8_t want[4];
     pixel_bytes(c->format, cc, want);
