@@ -372,7 +372,7 @@ static void map_stencil(void)
  * group (table 6.18). */
 static void lists_and_attribs(void)
 {
-    GLfloat lv[2] = { 0.1f, 0.9f };
+    GLfloat lv[3] = { 0.1f, 0.9f, 0.5f };
     GLuint l = glGenLists(1);
     glNewList(l, GL_COMPILE);
     glPixelMapfv(GL_PIXEL_MAP_G_TO_G, 2, lv);
@@ -383,7 +383,7 @@ static void lists_and_attribs(void)
     CHECK_ERR(GL_INVALID_VALUE, glCallList(l));
     CHECK_GETI(GL_PIXEL_MAP_G_TO_G_SIZE, 2);
     CHECK_GETI(GL_PIXEL_MAP_I_TO_R_SIZE, 1);
-    GLfloat f[2];
+    GLfloat f[4];
     glGetPixelMapfv(GL_PIXEL_MAP_G_TO_G, f);
     CHECK(t_close(f[0], 0.1f) && t_close(f[1], 0.9f));
     static const GLuint uv[2] = { 5, 9 };

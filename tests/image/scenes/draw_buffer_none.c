@@ -62,7 +62,9 @@ static void draw(int w, int h)
         0x00, 0x00,
     };
     glRasterPos2i(200, 12);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1); /* rows of 2 bytes */
     glBitmap(16, 16, 0, 0, 0, 0, bitmap);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
 
     /* Colour again, through GL_BACK (the same buffer): the stencil shown by three quads. */
     glDrawBuffer(GL_BACK);
