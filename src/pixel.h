@@ -4,8 +4,8 @@
  * Users: glReadPixels (pack), glDrawPixels / glBitmap / glPolygonStipple / glTexImage (unpack),
  * glGetTexImage (pack), glCopyPixels and glCopyTexImage (transfer only). Unpacking never applies
  * pixel transfer by itself: callers that need it (DrawPixels, TexImage) call
- * sgl_pixel_transfer_rgba / _depth / _index on the unpacked values, so every path applies the
- * same scale, bias, shift and offset. */
+ * sgl_pixel_transfer_rgba / _depth / _index / _stencil (and sgl_pixel_index_to_rgba) on the
+ * unpacked values, so every path applies the same scale, bias, shift, offset and maps. */
 #ifndef SGL_PIXEL_H
 #define SGL_PIXEL_H
 

@@ -37,8 +37,9 @@ void sgl_pixels_draw(sgl_context *ctx, const sgl_pixel_rect *img);
  * sgl_pixels_list_image returns the argument error to record (GL_NO_ERROR when valid; the
  * buffer checks are made at replay) and the float words the unpacked image takes (0: nothing to
  * store, the call still runs: a NULL bitmap moves the raster position);
- * sgl_pixels_list_unpack fills them (colour formats: RGBA floats, depth: floats, stencil:
- * uint32 indices in the float words, bitmaps: 0/1 floats); sgl_pixels_list_replay runs the call
+ * sgl_pixels_list_unpack fills them (colour formats: RGBA floats, depth: floats, stencil and
+ * colour indices: uint32 indices in the float words, converted when the list runs, bitmaps: 0/1
+ * floats); sgl_pixels_list_replay runs the call
  * on them (format: glDrawPixels's; bitmap_args: glBitmap's xorig, yorig, xmove, ymove; data
  * NULL when nothing was stored). */
 GLenum sgl_pixels_list_image(sgl_context *ctx, int kind, GLsizei w, GLsizei h, GLenum format,
