@@ -295,8 +295,9 @@ typedef struct sgl_context {
     } pixel;
 
     /* glPixelMap tables (spec 3.6.3; pixel.c, api_pixels.c), each 1 entry of 0 initially. In no
-     * attribute group (spec table 6.18; Mesa agrees). Sizes are indexed by map -
-     * GL_PIXEL_MAP_I_TO_I; the index-addressed maps (I_TO_*, S_TO_S) have 2^n entries. Colour
+     * attribute group (the spec's state tables and glPushAttrib list them in none; Mesa
+     * agrees). Sizes are indexed by map - GL_PIXEL_MAP_I_TO_I; the index-addressed maps
+     * (I_TO_*, S_TO_S) have 2^n entries. Colour
      * maps (I_TO_R/G/B/A, R_TO_R ... A_TO_A: color[map - GL_PIXEL_MAP_I_TO_R]) keep components
      * as given, clamped only when used; colour indices (I_TO_I) are fixed point of unspecified
      * precision, kept as double (exact for every 32-bit integer); stencil indices (S_TO_S) are

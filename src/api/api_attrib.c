@@ -524,8 +524,8 @@ static const group server_groups[] = {
     { GL_FOG_BIT, SGL_FRAGOPS_FOG_ATTR_SIZE, sgl_fragops_save_fog, sgl_fragops_restore_fog },
     { GL_POLYGON_STIPPLE_BIT, SGL_FRAGOPS_STIPPLE_ATTR_SIZE, sgl_fragops_save_stipple,
       sgl_fragops_restore_stipple },
-    /* api_pixels.c: raster position, pixel transfer, zoom, pixel maps and read buffer,
-     * accumulation clear value */
+    /* api_pixels.c: raster position, pixel transfer, zoom and read buffer (not the pixel maps:
+     * they are in no group), accumulation clear value */
     { GL_CURRENT_BIT, sizeof(struct sgl_raster_pos), sgl_pixels_save_raster,
       sgl_pixels_restore_raster },
     { GL_PIXEL_MODE_BIT, sizeof(struct sgl_pixel_transfer), sgl_pixels_save_mode,

@@ -158,7 +158,7 @@ static void read_none(void)
 }
 
 /* The draw buffer is GL_COLOR_BUFFER_BIT state, the read buffer GL_PIXEL_MODE_BIT state
- * (spec table 6.19, 6.20; Mesa agrees), and both are recorded in display lists. */
+ * (the spec's state tables; Mesa agrees), and both are recorded in display lists. */
 static void buffer_state(void)
 {
     glPushAttrib(GL_COLOR_BUFFER_BIT);
@@ -192,8 +192,8 @@ static void buffer_state(void)
     glReadBuffer(GL_FRONT);
 }
 
-/* Colour-index state in an RGBA context (spec 2.7, 4.2.2, 4.2.3, table 6.5, 6.19): accepted,
- * kept, no effect on rendering. */
+/* Colour-index state in an RGBA context (spec 2.7, 4.2.2, 4.2.3 and the state tables):
+ * accepted, kept, no effect on rendering. */
 static void color_index(void)
 {
     CHECK_GETI(GL_INDEX_MODE, GL_FALSE);

@@ -369,7 +369,7 @@ static void map_stencil(void)
 }
 
 /* glPixelMap is recorded with a copy of its values (spec 5.4); the maps are in no attribute
- * group (table 6.18). */
+ * group (the state tables list them in none). */
 static void lists_and_attribs(void)
 {
     GLfloat lv[3] = { 0.1f, 0.9f, 0.5f };
