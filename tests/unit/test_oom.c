@@ -105,6 +105,17 @@ static bool workload(unsigned char *small, unsigned char *big, float (*verts)[3]
         }
         glGetTexImage(GL_TEXTURE_2D, 1, GL_RGBA, GL_UNSIGNED_BYTE, img);
         ok &= error_ok();
+        /* Colour-index images (api_pixels.c, api_texture.c: an RGBA image besides the indices)
+         * and a listed glPixelMap (dlist.c: its values). */
+        glNewList(list ? list + 1 : 2, GL_COMPILE);
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_G, 4, (const GLfloat[]){0.25f, 0.5f, 0.75f, 1.0f});
+        glEndList();
+        glCallList(list ? list + 1 : 2);
+        ok &= error_ok();
+        glWindowPos2i(2, 2);
+        glDrawPixels(16, 8, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, img);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 16, 8, 0, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, img);
+        ok &= error_ok();
         glDeleteTextures(2, tex);
         ok &= error_ok();
     }
