@@ -33,6 +33,8 @@ set(SGL_ERRORS_GROUPS
   osmesa_api
   errors_select
   errors_eval
+  errors_buffers
+  errors_pixel_maps
 )
 
 function(sgl_errors_program target group)
