@@ -125,6 +125,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/softglConfig.cmake
         ${CMAKE_CURRENT_BINARY_DIR}/softglConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/softgl)
 
+# ---- compatibility names for Mesa-built programs (cmake/compat.cmake) ----
+include(cmake/compat.cmake)
+
 # ---- the example programs and the command-line tools ----
 find_package(PNG)
 if(PNG_FOUND)
