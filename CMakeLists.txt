@@ -63,6 +63,8 @@ endif()
 add_subdirectory(src/glu)
 # GLUT (src/glut): libsoftgl-glut, a client library of libsoftgl and libsoftgl-glu.
 add_subdirectory(src/glut)
+# The standard library names for Mesa-built programs (after the three libraries).
+include(cmake/compat.cmake)
 
 if(SOFTGL_TESTS)
   enable_testing()
@@ -83,6 +85,10 @@ endif()
 # Classic GLUT programs against freeglut + Mesa (after src/glut and tests/image: softgl_glut, imgcmp).
 if(SOFTGL_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/glut/CMakeLists.txt)
   add_subdirectory(tests/glut)
+endif()
+# Real clients on the compatibility names (after tests/image: imgcmp).
+if(SOFTGL_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/compat/CMakeLists.txt)
+  add_subdirectory(tests/compat)
 endif()
 if(SOFTGL_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
@@ -124,9 +130,6 @@ install(EXPORT softglTargets NAMESPACE softgl:: DESTINATION ${CMAKE_INSTALL_LIBD
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/softglConfig.cmake
         ${CMAKE_CURRENT_BINARY_DIR}/softglConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/softgl)
-
-# ---- compatibility names for Mesa-built programs (cmake/compat.cmake) ----
-include(cmake/compat.cmake)
 
 # ---- the example programs and the command-line tools ----
 find_package(PNG)

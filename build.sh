@@ -28,6 +28,10 @@ case "$job" in test | asan) pkgs="$pkgs xdotool x11-apps xfonts-base python3" ;;
 pkgs="$pkgs libassimp-dev libjpeg-dev"
 case "$job" in test | asan) pkgs="$pkgs assimp-testmodels" ;; esac
 
+# tests/compat: real clients on the compat names (PyOpenGL with numpy, GLFW's OSMesa context
+# under Xvfb, meson's dependency()).
+case "$job" in test | asan) pkgs="$pkgs python3-opengl python3-numpy libglfw3-dev meson" ;; esac
+
 missing=""
 for p in $pkgs; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
