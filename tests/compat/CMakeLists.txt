@@ -56,4 +56,14 @@ if(COMPAT_GLFW_FOUND)
            $<TARGET_FILE:compat_glfw_client>)
   list(APPEND tests compat.glfw)
 endif()
+# A freeglut + Mesa binary from tests/glut, run unchanged on softgl-glut through softgl-run.
+if(TARGET glut_solar_freeglut AND TARGET glut_freeglut_shim)
+  add_test(NAME compat.freeglut_binary COMMAND sh ${dir}/freeglut_binary_test.sh ${args}
+           ${work}/freeglut_binary solar $<TARGET_FILE:glut_solar_freeglut>
+           $<TARGET_FILE:glut_freeglut_shim> 4 d,y,y,d)
+  # one X server start at a time, as tests/glut's own tests
+  set_tests_properties(compat.freeglut_binary PROPERTIES RESOURCE_LOCK glut_xvfb)
+  list(APPEND tests compat.freeglut_binary)
+  add_dependencies(compat_tests glut_solar_freeglut glut_freeglut_shim softgl_glut)
+endif()
 set_tests_properties(${tests} PROPERTIES LABELS compat SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -24,4 +24,33 @@ fi
 cat "$work/copies.log"
 grep -q 'are two libraries' "$work/copies.log" || fail "copies were not loaded as two libraries"
 grep -q 'GL_RENDERER) is NULL' "$work/copies.log" || fail "the copies failed for another reason"
-echo "symlinks: one library; copies: two libraries, two states (as expected)"
+
+# A softgl-glut program (DT_NEEDED libsoftgl-glut.so.0, libsoftgl.so.0) that dlopens
+# libOSMesa.so.8 through the compat directory, as a plugin or a loader inside it would: the
+# handle is the libsoftgl already loaded, its OSMesa functions the ones the program calls.
+cat >"$work/glut_dlopen.c" <<'PROG'
+#include <GL/glut.h>
+#include <GL/osmesa.h>
+#include <dlfcn.h>
+#include <stdio.h>
+#include <string.h>
+int main(void)
+{
+    void *self = dlopen("libsoftgl.so.0", RTLD_NOW | RTLD_NOLOAD);
+    void *osmesa = dlopen("libOSMesa.so.8", RTLD_NOW);
+    if (!self || !osmesa) {
+        printf("dlopen: %s\n", dlerror());
+        return 1;
+    }
+    OSMESAproc direct = (OSMESAproc)OSMesaGetCurrentContext, found;
+    void *sym = dlsym(osmesa, "OSMesaGetCurrentContext");
+    memcpy(&found, &sym, sizeof found);
+    glutInitWindowSize(8, 8); /* a softgl-glut call, so the program really needs that library */
+    printf("%s\n", self == osmesa && found == direct ? "one library" : "two libraries");
+    return self == osmesa && found == direct ? 0 : 1;
+}
+PROG
+flags=$(PKG_CONFIG_PATH=$build pkg-config --cflags --libs softgl-glut softgl) || fail "no softgl-glut.pc in $build"
+cc -std=c11 "$work/glut_dlopen.c" $flags -ldl -o "$work/glut_dlopen" || fail "cannot build the softgl-glut program"
+LD_LIBRARY_PATH=$build/compat "$work/glut_dlopen" || fail "softgl-glut and libOSMesa.so.8 are two libraries"
+echo "symlinks: one library; copies: two libraries, two states; softgl-glut + dlopen(libOSMesa.so.8): one library"
