@@ -45,8 +45,9 @@ if(TARGET softgl_glut)
   list(APPEND _compat_deps softgl_glut)
 endif()
 
-# links_in(DIR RELATIVE_TO_LIBDIR SKIP_SONAMES): creates the symlinks in DIR at configure time
-# (dangling until the libraries are built; `install(FILES)` copies symlinks as symlinks).
+# _sgl_compat_links(DIR TO_LIBDIR SKIP_SONAMES): the symlinks in DIR, made at configure time
+# (dangling until the libraries are built; install(DIRECTORY) copies symlinks as symlinks).
+# TO_LIBDIR is the way from DIR to the real files ("../", or "" when DIR is the libdir).
 function(_sgl_compat_links dir rel skip_sonames)
   file(MAKE_DIRECTORY ${dir})
   foreach(l IN LISTS _libs)
@@ -60,7 +61,7 @@ function(_sgl_compat_links dir rel skip_sonames)
   endforeach()
 endfunction()
 
-# (name, description, version, libs, requires) of each .pc file. Versions are those of the
+# (name; description; version; libs; Requires line) of each .pc file. Versions are those of the
 # Debian 12 files the programs were written against (osmesa.pc 8.0.0 from Mesa, gl.pc 1.2 from
 # glvnd, glu.pc 9.0.2 from Mesa GLU, glut.pc 3.4.0 from freeglut), so a version check such as
 # meson's dependency('osmesa', version: '>=8') passes.
