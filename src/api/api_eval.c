@@ -128,41 +128,45 @@ static int get_map(sgl_context *ctx, GLenum target, GLenum query, float *out, bo
 /* The largest answer: 30 x 30 points of 4 values (14.4 KB, on the stack). */
 #define GET_MAP_MAX (SGL_MAX_EVAL_ORDER * SGL_MAX_EVAL_ORDER * 4)
 
-void GLAPIENTRY glGetMapfv(GLenum target, GLenum query, GLfloat *v)
+/* Control points and domains read as integers round to the nearest, halves away from zero
+ * (Mesa's rounding: 1.6 -> 2, -2.5 -> -3), saturating; orders are exact. */
+static GLint to_int(float f, bool exact)
 {
-    SGL_GET_CONTEXT(ctx);
-    float vals[GET_MAP_MAX];
-    bool exact;
-    const int n = get_map(ctx, target, query, vals, &exact);
-    for (int i = 0; i < n; i++)
-        v[i] = vals[i];
+    if (exact)
+        return (GLint)f;
+    const float r = roundf(f);
+    return r >= 2147483647.0f ? INT32_MAX : r <= -2147483648.0f ? INT32_MIN : (GLint)r;
 }
 
-void GLAPIENTRY glGetMapdv(GLenum target, GLenum query, GLdouble *v)
-{
-    SGL_GET_CONTEXT(ctx);
-    float vals[GET_MAP_MAX];
-    bool exact;
-    const int n = get_map(ctx, target, query, vals, &exact);
-    for (int i = 0; i < n; i++)
-        v[i] = vals[i];
-}
-
-/* Control points and domains round to the nearest integer, halves away from zero (Mesa's
- * rounding: 1.6 -> 2, -2.5 -> -3); orders are exact. */
-void GLAPIENTRY glGetMapiv(GLenum target, GLenum query, GLint *v)
+/* glGetMap{f,d,i}v: the answer of get_map in the caller's type ('f', 'd' or 'i'). */
+static void get_map_as(GLenum target, GLenum query, void *v, char type)
 {
     SGL_GET_CONTEXT(ctx);
     float vals[GET_MAP_MAX];
     bool exact;
     const int n = get_map(ctx, target, query, vals, &exact);
     for (int i = 0; i < n; i++) {
-        const float r = roundf(vals[i]);
-        v[i] = exact ? (GLint)vals[i]
-               : r >= 2147483647.0f ? INT32_MAX
-               : r <= -2147483648.0f ? INT32_MIN
-                                     : (GLint)r;
+        switch (type) {
+        case 'f': ((GLfloat *)v)[i] = vals[i]; break;
+        case 'd': ((GLdouble *)v)[i] = vals[i]; break;
+        default: ((GLint *)v)[i] = to_int(vals[i], exact); break;
+        }
     }
+}
+
+void GLAPIENTRY glGetMapfv(GLenum target, GLenum query, GLfloat *v)
+{
+    get_map_as(target, query, v, 'f');
+}
+
+void GLAPIENTRY glGetMapdv(GLenum target, GLenum query, GLdouble *v)
+{
+    get_map_as(target, query, v, 'd');
+}
+
+void GLAPIENTRY glGetMapiv(GLenum target, GLenum query, GLint *v)
+{
+    get_map_as(target, query, v, 'i');
 }
 
 /* ---- glMapGrid ----------------------------------------------------------------------------- */
