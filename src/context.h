@@ -9,6 +9,13 @@
 
 #include "texture.h"
 
+/* The OpenGL version softgl implements, compatibility profile: the one place it is written.
+ * glGetString(GL_VERSION) spells it, OSMesaCreateContextAttribs accepts requests up to it. */
+#define SGL_GL_VERSION_MAJOR 1
+#define SGL_GL_VERSION_MINOR 5
+#define SGL_STR_(x) #x
+#define SGL_STR(x) SGL_STR_(x) /* the digits of a macro's value as a string literal */
+
 /* ---- Implementation limits (reported through glGet) ---------------------------------------- */
 #define SGL_MAX_LIGHTS 8
 #define SGL_MAX_CLIP_PLANES 6
@@ -142,16 +149,43 @@ struct sgl_client_attrib_node;
 struct sgl_dlist_state;   /* display lists, dlist.c */
 struct sgl_raster_state;  /* rasterizer specializations, raster.c */
 
+/* How a colour buffer stores its pixels: the render target's format (framebuffer.c holds the
+ * table of every OSMesa format x type pair softgl renders into; a texture render target can use
+ * the same descriptor). Channels are unsigned normalized integers of 8 or 16 bits (stored value
+ * round(c * (2^bits - 1))), 5/6/5 bits packed in one native uint16 (OSMESA_RGB_565), or 32-bit
+ * floats stored as computed. */
+typedef enum sgl_channel_type {
+    SGL_CHANNEL_UNORM8,
+    SGL_CHANNEL_UNORM565,
+    SGL_CHANNEL_UNORM16,
+    SGL_CHANNEL_FLOAT32,
+} sgl_channel_type;
+
+typedef struct sgl_color_format {
+    GLenum format;             /* OSMESA_RGBA, _BGRA, _ARGB, _RGB, _BGR, _RGB_565 */
+    GLenum type;               /* GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_FLOAT, or
+                                  GL_UNSIGNED_SHORT_5_6_5: what OSMesaMakeCurrent was given */
+    sgl_channel_type channel;
+    int bytes_per_pixel;       /* 2 to 16 */
+    int channels;              /* channels stored: 4, or 3 without alpha */
+    int8_t offset[4];          /* R, G, B, A: index of the channel's element (byte, uint16 or
+                                  float) within a pixel, -1 when not stored; unused for 565 */
+    int bits[4];               /* GL_RED_BITS .. GL_ALPHA_BITS */
+} sgl_color_format;
+
 /* The framebuffer: the client's colour buffer plus our own depth and stencil buffers. */
 typedef struct sgl_framebuffer {
     void *color;           /* client memory given to OSMesaMakeCurrent, NULL when unbound */
     GLenum format;         /* OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB, OSMESA_RGB, OSMESA_BGR,
                               OSMESA_RGB_565 */
-    GLenum type;           /* GL_UNSIGNED_BYTE (or GL_UNSIGNED_SHORT_5_6_5 for RGB_565) */
+    const sgl_color_format *cf; /* how the bound buffer stores pixels (format x type); before
+                              the first OSMesaMakeCurrent the format's GL_UNSIGNED_BYTE form */
+    GLenum type;           /* cf->type: GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_FLOAT or
+                              GL_UNSIGNED_SHORT_5_6_5 (RGB_565) */
     int width, height;     /* pixels */
     int row_length;        /* pixels per row in client memory (OSMESA_ROW_LENGTH, 0 = width) */
     bool y_up;             /* OSMESA_Y_UP: true (default) means row 0 is the bottom row */
-    int bytes_per_pixel;   /* 4, 3 or 2 */
+    int bytes_per_pixel;   /* cf->bytes_per_pixel */
     void *depth;           /* width*height depth values, bottom row first, in [0, depth_max]:
                               uint16_t for 16 bits (as Mesa stores them, so OSMesaGetDepthBuffer
                               hands out 2-byte values), uint32_t for 24 and 32 bits; NULL when
@@ -235,7 +269,9 @@ typedef struct sgl_context {
     GLenum depth_func;          /* GL_LESS */
     bool depth_mask;            /* GL_TRUE */
     GLclampd clear_depth;       /* 1.0 */
-    float clear_color[4];
+    float clear_color[4];       /* as given to glClearColor, not clamped: a GL_FLOAT colour
+                                   buffer is cleared to it as is (as Mesa 22.3); glGet and the
+                                   clears of fixed-point buffers clamp it to [0,1] */
     GLint clear_stencil;
     bool color_mask[4];         /* r, g, b, a */
     bool scissor_test;

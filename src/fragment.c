@@ -147,11 +147,11 @@ static void shade(sgl_context *ctx, sgl_frag_block *b)
 #define SGL_ALPHA_TEMPLATE(name, gl, pass)                                                        \
     static void alpha_##name(sgl_context *ctx, sgl_frag_block *b)                                 \
     {                                                                                             \
-        const float r = ctx->raster->alpha_ref;                                                   \
+        const float r = ctx->raster->alpha_ref, scale = ctx->raster->alpha_scale;                 \
         (void)r;                                                                                  \
         uint64_t keep = 0;                                                                        \
         for (int p = frag_begin(b); p < frag_end(b); p++) {                                       \
-            float a = round_even_small(b->color[3][p] * 255.0f);                                  \
+            float a = round_even_small(b->color[3][p] * scale);                                   \
             (void)a;                                                                              \
             keep |= (uint64_t)(pass) << p;                                                        \
         }                                                                                         \
@@ -472,6 +472,40 @@ SGL_WRITE_565_TEMPLATE(0)
 SGL_WRITE_565_TEMPLATE(1)
 #undef SGL_WRITE_565_TEMPLATE
 
+/* 16-bit and float formats, one function each for every channel order and colour mask: the
+ * written channels and their element offsets are a short list made at validate (rs->wide_*).
+ * 16 bits: round(c * 65535), ties to even, c in [0,1]. Float: the colour as computed, which is
+ * in [0,1] except after blending into a float buffer (not clamped there, as Mesa 22.3). Only live
+ * pixels are touched; memcpy, since the client buffer need not be aligned. */
+#define SGL_WRITE_WIDE_TEMPLATE(name, elem, convert)                                              \
+    static void write_##name(sgl_context *ctx, const sgl_frag_block *b)                           \
+    {                                                                                             \
+        const struct sgl_raster_state *rs = ctx->raster;                                          \
+        const int n = rs->wide_n, bpp = ctx->fb.bytes_per_pixel;                                  \
+        for (int j = b->row0; j <= b->row1; j++) {                                                \
+            unsigned live = (unsigned)(b->mask >> (j * SGL_BLOCK)) & 0xffu;                       \
+            if (!live)                                                                            \
+                continue;                                                                         \
+            uint8_t *row = rs->color_base + (ptrdiff_t)(b->y + j) * rs->color_stride +            \
+                           (ptrdiff_t)b->x * bpp;                                                 \
+            for (int i = 0; i < SGL_BLOCK; i++) {                                                 \
+                if (!((live >> i) & 1u))                                                          \
+                    continue;                                                                     \
+                uint8_t *d = row + i * bpp;                                                       \
+                for (int k = 0; k < n; k++) {                                                     \
+                    elem v = convert(b->color[rs->wide_chan[k]][j * SGL_BLOCK + i]);              \
+                    memcpy(d + rs->wide_off[k] * (int)sizeof(elem), &v, sizeof v);                \
+                }                                                                                 \
+            }                                                                                     \
+        }                                                                                         \
+    }
+#define SGL_TO_UNORM16(c) ((uint16_t)(int32_t)round_even_small((c) * 65535.0f))
+#define SGL_AS_FLOAT(c) (c)
+SGL_WRITE_WIDE_TEMPLATE(u16, uint16_t, SGL_TO_UNORM16)
+SGL_WRITE_WIDE_TEMPLATE(f32, float, SGL_AS_FLOAT)
+#undef SGL_AS_FLOAT
+#undef SGL_WRITE_WIDE_TEMPLATE
+
 static sgl_write_fn pick_write(GLenum format, bool masked)
 {
     switch (format) {
@@ -574,6 +608,41 @@ SGL_READ_565_TEMPLATE(565, 0)
 SGL_READ_565_TEMPLATE(565_8, 1)
 #undef SGL_READ_565_TEMPLATE
 
+/* 16-bit and float destinations: as integers 0..65535 (16-bit logic ops) or as floats
+ * (blending; float buffers unclamped). Channels not stored read as the maximum (alpha 1). */
+#define SGL_READ_WIDE_TEMPLATE(name, elem, out_t, one, convert)                                   \
+    static void read_##name(const sgl_context *ctx, const sgl_frag_block *b, out_t d[4][64])      \
+    {                                                                                             \
+        const struct sgl_raster_state *rs = ctx->raster;                                          \
+        const int bpp = ctx->fb.bytes_per_pixel;                                                  \
+        for (uint64_t m = b->mask; m;) {                                                          \
+            int p = __builtin_ctzll(m);                                                           \
+            m &= m - 1;                                                                           \
+            const uint8_t *px = rs->color_base +                                                  \
+                                (ptrdiff_t)(b->y + p / SGL_BLOCK) * rs->color_stride +            \
+                                (ptrdiff_t)(b->x + p % SGL_BLOCK) * bpp;                          \
+            for (int c = 0; c < 4; c++) {                                                         \
+                elem v;                                                                           \
+                if (rs->src_off[c] < 0) {                                                         \
+                    d[c][p] = one;                                                                \
+                    continue;                                                                     \
+                }                                                                                 \
+                memcpy(&v, px + rs->src_off[c] * (int)sizeof(elem), sizeof v);                    \
+                d[c][p] = convert(v);                                                             \
+            }                                                                                     \
+        }                                                                                         \
+    }
+#define SGL_U16_INT(v) ((int32_t)(v))
+#define SGL_U16_FLOAT(v) ((float)(v) * (1.0f / 65535.0f))
+#define SGL_F32_FLOAT(v) (v)
+SGL_READ_WIDE_TEMPLATE(u16, uint16_t, int32_t, 65535, SGL_U16_INT)
+SGL_READ_WIDE_TEMPLATE(u16_float, uint16_t, float, 1.0f, SGL_U16_FLOAT)
+SGL_READ_WIDE_TEMPLATE(f32_float, float, float, 1.0f, SGL_F32_FLOAT)
+#undef SGL_U16_INT
+#undef SGL_U16_FLOAT
+#undef SGL_F32_FLOAT
+#undef SGL_READ_WIDE_TEMPLATE
+
 /* round(x * f / 255) for x, f in [0, 255]. */
 static int32_t mul255(int32_t x, int32_t f)
 {
@@ -641,6 +710,52 @@ static void blend_add(sgl_context *ctx, sgl_frag_block *b)
 SGL_BLEND_MINMAX_TEMPLATE(min, <)
 SGL_BLEND_MINMAX_TEMPLATE(max, >)
 #undef SGL_BLEND_MINMAX_TEMPLATE
+
+/* Blending into 16-bit and float buffers, in float: the same linear form of the factors as above
+ * with coefficients in [0,1] units (rs->bkf), source colour as computed (in [0,1]), destination
+ * as read (v / 65535, or the stored float). The result is clamped to [0,1] for 16-bit buffers
+ * and kept as is for float ones (Mesa 22.3: 0.7 + 0.6 stores 1.3), then written by the colour
+ * write. Alpha is blended last, so the colour channels see the source alpha. */
+#define SGL_BLEND_WIDE_TEMPLATE(name, clamp)                                                      \
+    static void blend_wide_##name(sgl_context *ctx, sgl_frag_block *b)                            \
+    {                                                                                             \
+        const struct sgl_raster_state *rs = ctx->raster;                                          \
+        float d[4][64];                                                                           \
+        memset(d, 0, sizeof d);                                                                   \
+        rs->read_dst_float(ctx, b, d);                                                            \
+        const float ss = (float)rs->bsign[0], ds = (float)rs->bsign[1];                           \
+        for (int c = 0; c < 4; c++) {                                                             \
+            const float *ks = rs->bkf[0][c], *kd = rs->bkf[1][c];                                 \
+            for (int p = frag_begin(b); p < frag_end(b); p++) {                                   \
+                float s = b->color[c][p], sa = b->color[3][p], dc = d[c][p], da = d[3][p];        \
+                float sat = sa < 1.0f - da ? sa : 1.0f - da;                                      \
+                float fs = ks[0] + ks[1] * s + ks[2] * sa + ks[3] * dc + ks[4] * da + ks[5] * sat; \
+                float fd = kd[0] + kd[1] * s + kd[2] * sa + kd[3] * dc + kd[4] * da + kd[5] * sat; \
+                float r = ss * s * fs + ds * dc * fd;                                             \
+                b->color[c][p] = (clamp) ? clamp01(r) : r;                                        \
+            }                                                                                     \
+        }                                                                                         \
+    }
+SGL_BLEND_WIDE_TEMPLATE(unorm, 1)
+SGL_BLEND_WIDE_TEMPLATE(float, 0)
+#undef SGL_BLEND_WIDE_TEMPLATE
+
+/* GL_MIN / GL_MAX on 16-bit and float buffers (no factors). */
+#define SGL_BLEND_WIDE_MINMAX_TEMPLATE(name, op)                                                  \
+    static void blend_wide_##name(sgl_context *ctx, sgl_frag_block *b)                            \
+    {                                                                                             \
+        float d[4][64];                                                                           \
+        memset(d, 0, sizeof d);                                                                   \
+        ctx->raster->read_dst_float(ctx, b, d);                                                   \
+        for (int c = 0; c < 4; c++)                                                               \
+            for (int p = frag_begin(b); p < frag_end(b); p++) {                                   \
+                float x = b->color[c][p], y = d[c][p];                                            \
+                b->color[c][p] = x op y ? x : y;                                                  \
+            }                                                                                     \
+    }
+SGL_BLEND_WIDE_MINMAX_TEMPLATE(min, <)
+SGL_BLEND_WIDE_MINMAX_TEMPLATE(max, >)
+#undef SGL_BLEND_WIDE_MINMAX_TEMPLATE
 
 /* The sixteen logic ops of table 4.3 on source s and destination d (bits of the channel). */
 #define SGL_LOGIC_OPS(X)                                                                          \
@@ -728,6 +843,61 @@ static void blend_coeffs(GLenum f, int c, const int32_t k[4], int32_t t[6])
     }
 }
 
+/* The coefficients of blend_coeffs in [0,1] units, for blending in float (k: the constant
+ * colour, clamped). */
+static void blend_coeffs_float(GLenum f, int c, const float k[4], float t[6])
+{
+    static const int32_t k8[4] = {0, 0, 0, 0};
+    int32_t ti[6];
+    blend_coeffs(f, c, k8, ti);
+    for (int i = 0; i < 6; i++)
+        t[i] = (float)ti[i];
+    /* t0 is the only term in 0..255 units: 0 or 255 (ONE), or a constant-colour term. */
+    switch (f) {
+    case GL_CONSTANT_COLOR: t[0] = k[c]; break;
+    case GL_ONE_MINUS_CONSTANT_COLOR: t[0] = 1.0f - k[c]; break;
+    case GL_CONSTANT_ALPHA: t[0] = k[3]; break;
+    case GL_ONE_MINUS_CONSTANT_ALPHA: t[0] = 1.0f - k[3]; break;
+    default: t[0] = t[0] / 255.0f; break;
+    }
+}
+
+/* Blending or logic op on a 16-bit or float buffer. 16-bit logic ops work bitwise on the 16-bit
+ * values (as llvmpipe); on a float buffer Mesa 22.3 ignores the logic op and writes the source
+ * colour, and so does softgl (no stage). */
+static void validate_blend_wide(sgl_context *ctx)
+{
+    struct sgl_raster_state *rs = ctx->raster;
+    bool is16 = ctx->fb.cf->channel == SGL_CHANNEL_UNORM16;
+    rs->read_dst_float = is16 ? read_u16_float : read_f32_float;
+    if (sgl_enable_extra_get(ctx, GL_COLOR_LOGIC_OP)) {
+        if (is16 && ctx->logic_op != GL_COPY) {
+            rs->blend = pick_logic(ctx->logic_op);
+            rs->read_dst = read_u16;
+        }
+        return;
+    }
+    if (!sgl_enable_extra_get(ctx, GL_BLEND))
+        return;
+    float k[4];
+    for (int c = 0; c < 4; c++)
+        k[c] = clamp01(ctx->blend_color[c]);
+    for (int c = 0; c < 4; c++) {
+        bool a = c == 3;
+        blend_coeffs_float(a ? ctx->blend_src_alpha : ctx->blend_src_rgb, c, k, rs->bkf[0][c]);
+        blend_coeffs_float(a ? ctx->blend_dst_alpha : ctx->blend_dst_rgb, c, k, rs->bkf[1][c]);
+    }
+    switch (ctx->blend_eq_rgb) {
+    case GL_MIN: rs->blend = blend_wide_min; break;
+    case GL_MAX: rs->blend = blend_wide_max; break;
+    default:
+        rs->blend = is16 ? blend_wide_unorm : blend_wide_float;
+        rs->bsign[0] = ctx->blend_eq_rgb == GL_FUNC_REVERSE_SUBTRACT ? -1 : 1;
+        rs->bsign[1] = ctx->blend_eq_rgb == GL_FUNC_SUBTRACT ? -1 : 1;
+        break;
+    }
+}
+
 /* ---- Specialization and the stage sequence ------------------------------------------------- */
 
 void sgl_fragment_validate(sgl_context *ctx)
@@ -750,8 +920,9 @@ void sgl_fragment_validate(sgl_context *ctx)
                                                : NULL;
     /* Colour mask: all channels the format stores written -> unmasked variant; none -> no
      * colour write at all. */
-    bool has_alpha = fb->format == OSMESA_RGBA || fb->format == OSMESA_BGRA ||
-                     fb->format == OSMESA_ARGB;
+    const sgl_color_format *cf = fb->cf;
+    bool wide = cf->channel == SGL_CHANNEL_UNORM16 || cf->channel == SGL_CHANNEL_FLOAT32;
+    bool has_alpha = cf->channels == 4;
     int stored = 0, written = 0;
     for (int c = 0; c < 4; c++) {
         bool present = c < 3 || has_alpha;
@@ -772,8 +943,18 @@ void sgl_fragment_validate(sgl_context *ctx)
     rs->write_mask565 = (uint16_t)((ctx->color_mask[0] ? 0xf800 : 0) |
                                    (ctx->color_mask[1] ? 0x07e0 : 0) |
                                    (ctx->color_mask[2] ? 0x001f : 0));
+    rs->wide_n = 0;
+    for (int c = 0; c < 4; c++) {
+        rs->src_off[c] = cf->offset[c];
+        if (wide && ctx->color_mask[c] && cf->offset[c] >= 0) {
+            rs->wide_chan[rs->wide_n] = (int8_t)c;
+            rs->wide_off[rs->wide_n++] = cf->offset[c];
+        }
+    }
     if (!fb->color || written == 0)
         rs->write = NULL;
+    else if (wide)
+        rs->write = cf->channel == SGL_CHANNEL_UNORM16 ? write_u16 : write_f32;
     else
         rs->write = pick_write(fb->format, written != stored);
 
@@ -806,7 +987,13 @@ void sgl_fragment_validate(sgl_context *ctx)
 #undef X
         default: break;
         }
-        rs->alpha_ref = round_even_small(ctx->alpha_ref * 255.0f);
+        /* Alpha and reference are compared at the colour buffer's precision: 8 bits (also for
+         * formats without alpha, as llvmpipe), 16 bits, and for float buffers 22 bits (the
+         * most round_even_small takes; finer than any float test can tell in [0,1]). */
+        rs->alpha_scale = fb->cf->channel == SGL_CHANNEL_UNORM16   ? 65535.0f
+                          : fb->cf->channel == SGL_CHANNEL_FLOAT32 ? 4194304.0f
+                                                                   : 255.0f;
+        rs->alpha_ref = round_even_small(ctx->alpha_ref * rs->alpha_scale);
     }
     rs->color_early = rs->alpha != NULL;
 
@@ -845,7 +1032,9 @@ void sgl_fragment_validate(sgl_context *ctx)
     /* Blending or logic op; the logic op replaces blending when both are on (spec 4.1.10). */
     bool is565 = fb->format == OSMESA_RGB_565;
     for (int c = 0; c < 4; c++) {
-        rs->cmax[c] = (is565 && c < 3) ? (c == 1 ? 63 : 31) : 255;
+        rs->cmax[c] = (is565 && c < 3)                       ? (c == 1 ? 63 : 31)
+                      : cf->channel == SGL_CHANNEL_UNORM16 ? 65535
+                                                             : 255;
         rs->cinv[c] = 1.0f / (float)rs->cmax[c];
     }
     sgl_read_fn read_native = read_word;
@@ -858,6 +1047,8 @@ void sgl_fragment_validate(sgl_context *ctx)
     rs->blend = NULL;
     if (!rs->write) {
         /* nothing is written: nothing to blend */
+    } else if (wide) {
+        validate_blend_wide(ctx);
     } else if (sgl_enable_extra_get(ctx, GL_COLOR_LOGIC_OP)) {
         rs->blend = ctx->logic_op == GL_COPY ? NULL : pick_logic(ctx->logic_op);
         rs->read_dst = read_native;

@@ -119,13 +119,17 @@ typedef void (*sgl_frag_fn)(sgl_context *ctx, sgl_frag_block *b);
 /* Destination colours of the live fragments as integers 0..max of the format's channels (alpha
  * max when the format stores none). */
 typedef void (*sgl_read_fn)(const sgl_context *ctx, const sgl_frag_block *b, int32_t d[4][64]);
+/* The same as floats for 16-bit and float buffers (v / 65535, or as stored; alpha 1 when the
+ * format stores none). */
+typedef void (*sgl_read_float_fn)(const sgl_context *ctx, const sgl_frag_block *b,
+                                  float d[4][64]);
 
 /* Everything the rasterizer specializes on, compared once per primitive so that a state change
  * that forgot its dirty bit cannot leave stale function pointers (a handful of compares per
  * primitive, never per fragment). */
 typedef struct sgl_raster_key {
     void *color;
-    GLenum format;
+    GLenum format, type;
     int width, height, row_length;
     bool y_up;
     void *depth;
@@ -152,6 +156,11 @@ struct sgl_raster_state {
     uint16_t write_mask565;     /* written bits of an RGB_565 pixel */
     unsigned shift8[4];         /* 4-byte formats: shift of r, g, b, a in a pixel as a uint32 */
     uint32_t write_mask32;      /* 4-byte formats: written bits of a pixel as a uint32 */
+    int wide_n;                 /* 16-bit and float formats: channels written (colour mask) */
+    int8_t wide_chan[4];        /* ... which (0 r .. 3 a), */
+    int8_t wide_off[4];         /* ... and their element offsets in a pixel */
+    int8_t src_off[4];          /* 16-bit and float formats: element offset of r, g, b, a in a
+                                   pixel, -1 when not stored (destination reads) */
     uint8_t *color_base;        /* address of pixel (0, 0) (bottom-left) in client memory */
     ptrdiff_t color_stride;     /* bytes from row y to row y + 1 (negative when y_up is false) */
     int clip[4];                /* x0, y0, x1, y1 (exclusive): framebuffer ∩ scissor box */
@@ -174,6 +183,8 @@ struct sgl_raster_state {
     sgl_frag_fn alpha;          /* NULL: alpha test off (or always passes) */
     float fog_color[3], fog_scale, fog_end, fog_density; /* fog parameters, see fragment.c */
     float alpha_ref;            /* quantized reference, see fragment.c */
+    float alpha_scale;          /* 2^bits - 1 of the colour buffer's alpha precision: fragment
+                                   alpha and reference are compared as round(a * alpha_scale) */
     /* Stencil (fragment.c): NULL without the test or a stencil buffer */
     sgl_frag_fn stencil;
     uint8_t stencil_pass[256];  /* value -> test passes */
@@ -182,6 +193,8 @@ struct sgl_raster_state {
     /* Blending or logic op (fragment.c): NULL when off */
     sgl_frag_fn blend;
     sgl_read_fn read_dst;
+    sgl_read_float_fn read_dst_float; /* blending into 16-bit and float buffers */
+    float bkf[2][4][6];         /* their blend coefficients, as bk in [0,1] units */
     int32_t cmax[4];            /* largest value of each channel in the framebuffer */
     float cinv[4];              /* 1 / cmax */
     int32_t bk[2][4][6];        /* blend factor coefficients, [src/dst][channel][term] */

@@ -11,7 +11,38 @@
 #include "fragment.h"
 #include "pixels.h"
 
-bool sgl_fb_bind(sgl_context *ctx, void *buffer, GLenum type, int width, int height)
+/* ---- Colour formats -------------------------------------------------------------------------------
+ * Every format x type pair a colour buffer can have: the five byte orders with 8-bit, 16-bit
+ * and float channels, and OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5. An offset counts
+ * elements of the channel's size (bytes, uint16s, floats), so one order serves all three. */
+#define SGL_CHANNEL_ORDERS(X, type, channel, size, bits)                                          \
+    X(OSMESA_RGBA, 4, 0, 1, 2, 3, type, channel, size, bits)                                       \
+    X(OSMESA_BGRA, 4, 2, 1, 0, 3, type, channel, size, bits)                                       \
+    X(OSMESA_ARGB, 4, 1, 2, 3, 0, type, channel, size, bits)                                       \
+    X(OSMESA_RGB, 3, 0, 1, 2, -1, type, channel, size, bits)                                       \
+    X(OSMESA_BGR, 3, 2, 1, 0, -1, type, channel, size, bits)
+#define SGL_COLOR_FORMAT(fmt, n, ro, go, bo, ao, type, channel, size, bits)                       \
+    {fmt, type, channel, (n) * (size), n, {ro, go, bo, ao}, {bits, bits, bits, (ao) < 0 ? 0 : bits}},
+static const sgl_color_format color_formats[] = {
+    SGL_CHANNEL_ORDERS(SGL_COLOR_FORMAT, GL_UNSIGNED_BYTE, SGL_CHANNEL_UNORM8, 1, 8)
+    SGL_CHANNEL_ORDERS(SGL_COLOR_FORMAT, GL_UNSIGNED_SHORT, SGL_CHANNEL_UNORM16, 2, 16)
+    SGL_CHANNEL_ORDERS(SGL_COLOR_FORMAT, GL_FLOAT, SGL_CHANNEL_FLOAT32, 4, 32)
+    {OSMESA_RGB_565, GL_UNSIGNED_SHORT_5_6_5, SGL_CHANNEL_UNORM565, 2, 3, {-1, -1, -1, -1},
+     {5, 6, 5, 0}},
+};
+#undef SGL_COLOR_FORMAT
+#undef SGL_CHANNEL_ORDERS
+
+const sgl_color_format *sgl_color_format_find(GLenum format, GLenum type)
+{
+    for (size_t i = 0; i < sizeof color_formats / sizeof color_formats[0]; i++)
+        if (color_formats[i].format == format && color_formats[i].type == type)
+            return &color_formats[i];
+    return NULL;
+}
+
+bool sgl_fb_bind(sgl_context *ctx, void *buffer, const sgl_color_format *cf, int width,
+                 int height)
 {
     sgl_framebuffer *fb = &ctx->fb;
     void *depth = fb->depth;
@@ -53,7 +84,9 @@ bool sgl_fb_bind(sgl_context *ctx, void *buffer, GLenum type, int width, int hei
     fb->alloc_w = width;
     fb->alloc_h = height;
     fb->color = buffer;
-    fb->type = type;
+    fb->cf = cf;
+    fb->type = cf->type;
+    fb->bytes_per_pixel = cf->bytes_per_pixel;
     fb->width = width;
     fb->height = height;
     fb->depth_max = fb->depth_bits >= 32 ? 0xffffffffu
@@ -108,51 +141,63 @@ static uint8_t unorm8(float c)
     return (uint8_t)lrintf(c * 255.0f);
 }
 
-/* The byte offsets of R, G, B and A in a pixel of a byte-per-channel format (-1: not
- * stored); NULL for OSMESA_RGB_565. */
-static const int8_t *byte_order(GLenum format)
+/* round(c * 65535) of the float product, ties to even, as the fragment stage's 16-bit colour
+ * write (and llvmpipe's). */
+static uint16_t unorm16(float c)
 {
-    static const int8_t order[][4] = {
-        {0, 1, 2, 3}, {2, 1, 0, 3}, {1, 2, 3, 0}, {0, 1, 2, -1}, {2, 1, 0, -1},
-    };
-    switch (format) {
-    case OSMESA_RGBA: return order[0];
-    case OSMESA_BGRA: return order[1];
-    case OSMESA_ARGB: return order[2];
-    case OSMESA_RGB: return order[3];
-    case OSMESA_BGR: return order[4];
-    default: return NULL;
-    }
+    c = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
+    return (uint16_t)lrintf(c * 65535.0f);
 }
 
+/* What a 16-bit glClear stores: the float product rounded half up, as Mesa 22.3's clear does
+ * (0.3f clears to 19661 but draws as 19660 there, measured). */
+static uint16_t unorm16_clear(float c)
+{
+    c = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
+    return (uint16_t)(c * 65535.0f + 0.5f);
+}
+
+static float clamp01(float c)
+{
+    return c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f; /* NaN to 0 */
+}
+
+/* The channel values of a clear as stored: fixed-point channels take the clamped colour,
+ * rounded; a float buffer takes the glClearColor values unclamped, as Mesa 22.3 stores them. */
 static void clear_color(sgl_context *ctx, const int r[4])
 {
     const sgl_framebuffer *fb = &ctx->fb;
+    const sgl_color_format *cf = fb->cf;
     const float *cc = ctx->clear_color;
-    uint8_t v[4] = {unorm8(cc[0]), unorm8(cc[1]), unorm8(cc[2]), unorm8(cc[3])};
-    uint8_t m[4];
-    for (int c = 0; c < 4; c++)
-        m[c] = ctx->color_mask[c] ? 0xff : 0x00;
     /* The pixel as stored, and which of its bytes the colour mask lets through. */
-    uint8_t px[4] = {0}, pm[4] = {0};
+    uint8_t px[16] = {0}, pm[16] = {0};
     int bpp = fb->bytes_per_pixel;
-    const int8_t *order = byte_order(fb->format);
-    if (order) {
-        for (int c = 0; c < 4; c++)
-            if (order[c] >= 0) {
-                px[order[c]] = v[c];
-                pm[order[c]] = m[c];
-            }
-    } else { /* OSMESA_RGB_565 */
+    if (cf->channel == SGL_CHANNEL_UNORM565) {
         float r5 = cc[0] > 0.0f ? (cc[0] < 1.0f ? cc[0] : 1.0f) : 0.0f;
         float g6 = cc[1] > 0.0f ? (cc[1] < 1.0f ? cc[1] : 1.0f) : 0.0f;
         float b5 = cc[2] > 0.0f ? (cc[2] < 1.0f ? cc[2] : 1.0f) : 0.0f;
         uint16_t p = (uint16_t)(lrintf(r5 * 31.0f) << 11 | lrintf(g6 * 63.0f) << 5 |
                                 lrintf(b5 * 31.0f));
-        uint16_t pmask = (uint16_t)((m[0] ? 0xf800 : 0) | (m[1] ? 0x07e0 : 0) |
-                                    (m[2] ? 0x001f : 0));
+        uint16_t pmask = (uint16_t)((ctx->color_mask[0] ? 0xf800 : 0) |
+                                    (ctx->color_mask[1] ? 0x07e0 : 0) |
+                                    (ctx->color_mask[2] ? 0x001f : 0));
         memcpy(px, &p, 2);
         memcpy(pm, &pmask, 2);
+    } else {
+        for (int c = 0; c < 4; c++) {
+            if (cf->offset[c] < 0)
+                continue;
+            int size = cf->bytes_per_pixel / cf->channels, at = cf->offset[c] * size;
+            if (cf->channel == SGL_CHANNEL_UNORM8) {
+                px[at] = unorm8(cc[c]);
+            } else if (cf->channel == SGL_CHANNEL_UNORM16) {
+                uint16_t v = unorm16_clear(cc[c]);
+                memcpy(px + at, &v, 2);
+            } else {
+                memcpy(px + at, &cc[c], 4);
+            }
+            memset(pm + at, ctx->color_mask[c] ? 0xff : 0x00, (size_t)size);
+        }
     }
     bool full = true, none = true;
     for (int i = 0; i < bpp; i++) {
@@ -226,8 +271,10 @@ void sgl_fb_clear(sgl_context *ctx, GLbitfield mask)
 }
 
 /* ---- Reads ----------------------------------------------------------------------------------------
- * Colour pixels are kept as exact fractions v / max per channel (8-bit formats: max 255;
- * RGB_565: 31, 63, 31); alpha is 1 when the buffer has none. */
+ * Fixed-point colour pixels are kept as exact fractions v / max per channel (8-bit formats: max
+ * 255; 16-bit: 65535; RGB_565: 31, 63, 31); alpha is 1 when the buffer has none. Float pixels
+ * are read clamped to [0,1] (glReadPixels, glCopyPixels, glAccum and glCopyTexImage all see the
+ * clamped value, as Mesa 22.3 returns it); only blending reads them unclamped (fragment.c). */
 typedef struct fb_color {
     int v[4];
     int max[4];
@@ -242,15 +289,24 @@ static const uint8_t *fb_pixel(const sgl_framebuffer *fb, int x, int y)
            (size_t)x * (size_t)fb->bytes_per_pixel;
 }
 
+/* A fixed-point pixel (every channel type but SGL_CHANNEL_FLOAT32). */
 static fb_color fetch_color(const sgl_framebuffer *fb, int x, int y)
 {
     const uint8_t *p = fb_pixel(fb, x, y);
+    const sgl_color_format *cf = fb->cf;
     fb_color s = {{0, 0, 0, 255}, {255, 255, 255, 255}};
-    const int8_t *order = byte_order(fb->format);
-    if (order) {
+    if (cf->channel == SGL_CHANNEL_UNORM8) {
         for (int c = 0; c < 4; c++)
-            if (order[c] >= 0)
-                s.v[c] = p[order[c]];
+            if (cf->offset[c] >= 0)
+                s.v[c] = p[cf->offset[c]];
+    } else if (cf->channel == SGL_CHANNEL_UNORM16) {
+        for (int c = 0; c < 4; c++) {
+            uint16_t w = 65535;
+            if (cf->offset[c] >= 0)
+                memcpy(&w, p + 2 * cf->offset[c], 2);
+            s.v[c] = w;
+            s.max[c] = 65535;
+        }
     } else { /* OSMESA_RGB_565 */
         uint16_t w;
         memcpy(&w, p, 2);
@@ -266,8 +322,29 @@ static fb_color fetch_color(const sgl_framebuffer *fb, int x, int y)
     return s;
 }
 
+/* A float pixel, clamped to [0,1]; alpha 1 when not stored. */
+static void fetch_float(const sgl_framebuffer *fb, int x, int y, float out[4])
+{
+    const uint8_t *p = fb_pixel(fb, x, y);
+    for (int c = 0; c < 4; c++) {
+        float v = 1.0f;
+        if (fb->cf->offset[c] >= 0)
+            memcpy(&v, p + 4 * fb->cf->offset[c], 4);
+        out[c] = clamp01(v);
+    }
+}
+
 void sgl_fb_read_color_values(const sgl_context *ctx, int x, int y, int n, sgl_pixel_value *out)
 {
+    if (ctx->fb.cf->channel == SGL_CHANNEL_FLOAT32) {
+        for (int i = 0; i < n; i++) {
+            float f[4];
+            fetch_float(&ctx->fb, x + i, y, f);
+            for (int c = 0; c < 4; c++)
+                out[4 * i + c] = sgl_pixel_value_f(f[c]);
+        }
+        return;
+    }
     for (int i = 0; i < n; i++) {
         fb_color s = fetch_color(&ctx->fb, x + i, y);
         for (int c = 0; c < 4; c++) {
@@ -275,8 +352,9 @@ void sgl_fb_read_color_values(const sgl_context *ctx, int x, int y, int n, sgl_p
             v->d = (double)s.v[c] / s.max[c];
             /* Mesa multiplies by the reciprocal in float: 51 reads as 0.200000018, not 0.2f. */
             v->f = (float)s.v[c] * (1.0f / (float)s.max[c]);
-            v->exact = s.max[c] == 255;
-            v->u32 = (uint32_t)s.v[c] * 16843009u; /* (2^32 - 1) / 255: bit replication */
+            /* Bit replication to 32 bits: (2^32 - 1) / 255 and / 65535 are integers. */
+            v->exact = s.max[c] == 255 || s.max[c] == 65535;
+            v->u32 = (uint32_t)s.v[c] * (s.max[c] == 65535 ? 65537u : 16843009u);
         }
     }
 }
@@ -332,6 +410,10 @@ void sgl_fb_read_rgba(const sgl_context *ctx, int x, int y, int w, int h, float 
                 o[0] = o[1] = o[2] = o[3] = 0.0f;
                 continue;
             }
+            if (fb->cf->channel == SGL_CHANNEL_FLOAT32) {
+                fetch_float(fb, (int)px, (int)py, o);
+                continue;
+            }
             fb_color s = fetch_color(fb, (int)px, (int)py);
             for (int c = 0; c < 4; c++)
                 o[c] = (float)s.v[c] * (1.0f / (float)s.max[c]);
@@ -368,29 +450,39 @@ void sgl_fb_read_stencil(const sgl_context *ctx, int x, int y, int w, int h, uin
 }
 
 /* Colour write of n pixels of row y from x (inside the framebuffer), float RGBA in [0,1], with
- * the colour mask: the stored value of each written channel becomes round(c * max). */
+ * the colour mask: the stored value of each written channel becomes round(c * max), or c itself
+ * in a float buffer. */
 void sgl_fb_write_rgba(sgl_context *ctx, int x, int y, int n, const float *rgba)
 {
     sgl_framebuffer *fb = &ctx->fb;
+    const sgl_color_format *cf = fb->cf;
     const bool *cm = ctx->color_mask;
-    const int8_t *order = byte_order(fb->format);
     for (int i = 0; i < n; i++) {
         uint8_t *p = (uint8_t *)fb_pixel(fb, x + i, y);
         const float *c = rgba + 4 * i;
-        if (order) {
-            for (int k = 0; k < 4; k++)
-                if (cm[k] && order[k] >= 0)
-                    p[order[k]] = unorm8(c[k]);
+        if (cf->channel == SGL_CHANNEL_UNORM565) {
+            uint16_t w;
+            memcpy(&w, p, 2);
+            static const int shift[3] = {11, 5, 0}, max[3] = {31, 63, 31};
+            for (int k = 0; k < 3; k++)
+                if (cm[k]) {
+                    uint16_t q = (uint16_t)lrintf(c[k] * (float)max[k]);
+                    w = (uint16_t)((w & ~(max[k] << shift[k])) | (q << shift[k]));
+                }
+            memcpy(p, &w, 2);
             continue;
         }
-        uint16_t w; /* OSMESA_RGB_565 */
-        memcpy(&w, p, 2);
-        static const int shift[3] = {11, 5, 0}, max[3] = {31, 63, 31};
-        for (int k = 0; k < 3; k++)
-            if (cm[k]) {
-                uint16_t q = (uint16_t)lrintf(c[k] * (float)max[k]);
-                w = (uint16_t)((w & ~(max[k] << shift[k])) | (q << shift[k]));
+        for (int k = 0; k < 4; k++) {
+            if (!cm[k] || cf->offset[k] < 0)
+                continue;
+            if (cf->channel == SGL_CHANNEL_UNORM8) {
+                p[cf->offset[k]] = unorm8(c[k]);
+            } else if (cf->channel == SGL_CHANNEL_UNORM16) {
+                uint16_t v = unorm16(c[k]);
+                memcpy(p + 2 * cf->offset[k], &v, 2);
+            } else {
+                memcpy(p + 4 * cf->offset[k], &c[k], 4);
             }
-        memcpy(p, &w, 2);
+        }
     }
 }

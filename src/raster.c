@@ -30,6 +30,7 @@ static sgl_raster_key current_key(const sgl_context *ctx)
     memset(&k, 0, sizeof k); /* padding too: keys are compared with memcmp */
     k.color = ctx->fb.color;
     k.format = ctx->fb.format;
+    k.type = ctx->fb.type;
     k.width = ctx->fb.width;
     k.height = ctx->fb.height;
     k.row_length = ctx->fb.row_length;

@@ -32,9 +32,14 @@ bool sgl_raster_init(sgl_context *ctx);   /* allocates ctx->raster; false on OOM
 void sgl_raster_free(sgl_context *ctx);
 
 /* framebuffer.c */
-/* Bind a client colour buffer (already validated) and (re)allocate depth/stencil to its size.
- * Returns false on allocation failure, leaving the old binding intact. */
-bool sgl_fb_bind(sgl_context *ctx, void *buffer, GLenum type, int width, int height);
+/* The colour format of an OSMesa format x type pair (OSMESA_RGBA .. _BGR with
+ * GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_FLOAT; OSMESA_RGB_565 with
+ * GL_UNSIGNED_SHORT_5_6_5), NULL for any other pair. */
+const sgl_color_format *sgl_color_format_find(GLenum format, GLenum type);
+/* Bind a client colour buffer (already validated) of format cf and (re)allocate depth/stencil
+ * to its size. Returns false on allocation failure, leaving the old binding intact. */
+bool sgl_fb_bind(sgl_context *ctx, void *buffer, const sgl_color_format *cf, int width,
+                 int height);
 void sgl_fb_free(sgl_context *ctx);
 /* The framebuffer, or its intersection with the scissor box when the scissor test is on, as
  * x0, y0, x1, y1 (x1, y1 exclusive, never below x0, y0): what glClear, glAccum and stencil
@@ -45,7 +50,7 @@ void sgl_fb_clear(sgl_context *ctx, GLbitfield mask);
 
 /* Framebuffer reads. Window coordinates, rows bottom first, out row-major w wide. */
 /* Colour of window pixels (x..x+w-1, y..y+h-1) as float RGBA [0,1] (v * (1 / max) in float, as
-   Mesa), rows bottom first; pixels outside the framebuffer read as 0. */
+   Mesa; float buffers clamped), rows bottom first; pixels outside the framebuffer read as 0. */
 void sgl_fb_read_rgba(const sgl_context *ctx, int x, int y, int w, int h, float *out);
 /* Depth of the same as floats in [0,1] (0 outside / without depth buffer). */
 void sgl_fb_read_depth(const sgl_context *ctx, int x, int y, int w, int h, float *out);
@@ -59,7 +64,7 @@ void sgl_fb_read_depth_values(const sgl_context *ctx, int x, int y, int n, sgl_p
 /* n pixels of row y from x as RGBA bytes (4-byte framebuffer formats only), all inside. */
 void sgl_fb_read_rgba8_span(const sgl_context *ctx, int x, int y, int n, uint8_t *dst);
 /* Write n pixels of row y from x (inside the framebuffer) from float RGBA in [0,1], rounding
-   to the buffer's bits, honouring the colour mask (glAccum GL_RETURN: no other fragment
+   to the buffer's bits (stored as given in a float buffer), honouring the colour mask (glAccum GL_RETURN: no other fragment
    operation applies). */
 void sgl_fb_write_rgba(sgl_context *ctx, int x, int y, int n, const float *rgba);
 

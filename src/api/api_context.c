@@ -23,23 +23,6 @@ sgl_context *sgl_current(void)
     return current_ctx;
 }
 
-static int format_bytes(GLenum format)
-{
-    switch (format) {
-    case OSMESA_RGBA:
-    case OSMESA_BGRA:
-    case OSMESA_ARGB:
-        return 4;
-    case OSMESA_RGB:
-    case OSMESA_BGR:
-        return 3;
-    case OSMESA_RGB_565:
-        return 2;
-    default:
-        return 0;
-    }
-}
-
 /* Depth requests are rounded up to a supported size the way Mesa does: any 1..16 gives 16,
  * 17..24 gives 24, more gives 32. */
 static int round_depth_bits(GLint bits)
@@ -56,8 +39,9 @@ static int round_depth_bits(GLint bits)
 static OSMesaContext create_context(GLenum format, GLint depth_bits, GLint stencil_bits,
                                     GLint accum_bits)
 {
-    int bpp = format_bytes(format);
-    if (bpp == 0 || depth_bits < 0 || stencil_bits < 0 || accum_bits < 0)
+    bool known = format == OSMESA_RGBA || format == OSMESA_BGRA || format == OSMESA_ARGB ||
+                 format == OSMESA_RGB || format == OSMESA_BGR || format == OSMESA_RGB_565;
+    if (!known || depth_bits < 0 || stencil_bits < 0 || accum_bits < 0)
         return NULL; /* Mesa rejects negative sizes too */
     OSMesaContext c = sgl_calloc(1, sizeof *c);
     if (!c)
@@ -72,8 +56,11 @@ static OSMesaContext create_context(GLenum format, GLint depth_bits, GLint stenc
     }
     sgl_state_init(ctx);
     ctx->fb.format = format;
-    ctx->fb.type = format == OSMESA_RGB_565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE;
-    ctx->fb.bytes_per_pixel = bpp;
+    /* Until a buffer is bound the context reports the format's 8-bit (or 5_6_5) form. */
+    ctx->fb.cf = sgl_color_format_find(
+        format, format == OSMESA_RGB_565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE);
+    ctx->fb.type = ctx->fb.cf->type;
+    ctx->fb.bytes_per_pixel = ctx->fb.cf->bytes_per_pixel;
     ctx->fb.y_up = true;
     ctx->fb.depth_bits = round_depth_bits(depth_bits);
     ctx->fb.depth_max = ctx->fb.depth_bits == 32 ? 0xffffffffu
@@ -117,8 +104,14 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribList,
         default: return NULL;
         }
     }
-    /* softgl is OpenGL 1.5 compatibility only. */
-    if (profile != OSMESA_COMPAT_PROFILE || major > 1 || (major == 1 && minor > 5) || major < 1)
+    /* As Mesa 22.3: a major version below 1, a negative minor version or an unknown profile
+     * fail. softgl then offers only the compatibility profile of the version it implements:
+     * any request above it, and any core-profile request, fails (NULL), where Mesa gives a
+     * 4.5 context (README). */
+    if (major < 1 || minor < 0 || profile != OSMESA_COMPAT_PROFILE)
+        return NULL;
+    if (major > SGL_GL_VERSION_MAJOR ||
+        (major == SGL_GL_VERSION_MAJOR && minor > SGL_GL_VERSION_MINOR))
         return NULL;
     (void)sharelist;
     return create_context(format, depth, stencil, accum);
@@ -150,10 +143,13 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLen
         height > SGL_MAX_VIEWPORT)
         return GL_FALSE;
     sgl_context *ctx = &c->gl;
-    GLenum want = ctx->fb.format == OSMESA_RGB_565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE;
-    if (type != want)
+    /* The pairs Mesa 22.3 accepts: RGBA, BGRA, ARGB and RGB with GL_UNSIGNED_BYTE,
+     * GL_UNSIGNED_SHORT and GL_FLOAT, RGB_565 with GL_UNSIGNED_SHORT_5_6_5 only; and BGR with
+     * the same three types, which Mesa refuses (README). Anything else fails, binding nothing. */
+    const sgl_color_format *cf = sgl_color_format_find(ctx->fb.format, type);
+    if (!cf)
         return GL_FALSE;
-    if (!sgl_fb_bind(ctx, buffer, type, width, height))
+    if (!sgl_fb_bind(ctx, buffer, cf, width, height))
         return GL_FALSE;
     if (!ctx->ever_bound) {
         /* The viewport and scissor box start as the window size, set when the context is first
@@ -269,7 +265,8 @@ GLAPI OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char *funcName)
 
 GLAPI void GLAPIENTRY OSMesaColorClamp(GLboolean enable)
 {
-    (void)enable; /* colours are always clamped to [0,1] (8-bit buffers) */
+    (void)enable; /* fragment colours are always clamped to [0,1] (GL 1.x); float buffers
+                     keep unclamped clears and blend results, as Mesa 22.3's default does */
 }
 
 GLAPI void GLAPIENTRY OSMesaPostprocess(OSMesaContext osmesa, const char *filter, GLuint enable_value)

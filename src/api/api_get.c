@@ -81,18 +81,12 @@ static int put_pixel_store(double *v, const sgl_context *ctx, GLenum pname, conv
     return 1;
 }
 
-/* Colour buffer bits per channel (r, g, b, a) of the context's OSMesa format. */
+/* Colour buffer bits per channel (r, g, b, a) of the bound buffer's format and type (16 for
+ * GL_UNSIGNED_SHORT, 32 for GL_FLOAT buffers, as Mesa 22.3 reports them). */
 static void color_bits(const sgl_framebuffer *fb, int bits[4])
 {
-    bits[0] = bits[1] = bits[2] = bits[3] = 8;
-    if (fb->format == OSMESA_RGB_565) {
-        bits[0] = 5;
-        bits[1] = 6;
-        bits[2] = 5;
-        bits[3] = 0;
-    } else if (fb->format == OSMESA_RGB || fb->format == OSMESA_BGR) {
-        bits[3] = 0;
-    }
+    for (int c = 0; c < 4; c++)
+        bits[c] = fb->cf->bits[c];
 }
 
 /* Every glGet value: writes up to MAX_VALUES values to v and their conversion class to *cls and
@@ -207,7 +201,13 @@ static int query(const sgl_context *ctx, GLenum pname, double *v, conv *cls)
     case GL_DEPTH_WRITEMASK: *cls = CONV_BOOL; v[0] = ctx->depth_mask ? 1 : 0; return 1;
     case GL_COLOR_WRITEMASK: *cls = CONV_BOOL; return put_b(v, ctx->color_mask, 4);
     case GL_STENCIL_WRITEMASK: v[0] = ctx->stencil_writemask; return 1;
-    case GL_COLOR_CLEAR_VALUE: *cls = CONV_NORM; return put_f(v, ctx->clear_color, 4);
+    case GL_COLOR_CLEAR_VALUE: /* read back clamped, as GL 1.x stores it (and Mesa returns) */
+        *cls = CONV_NORM;
+        for (int c = 0; c < 4; c++) {
+            float x = ctx->clear_color[c];
+            v[c] = x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f;
+        }
+        return 4;
     case GL_DEPTH_CLEAR_VALUE: *cls = CONV_NORM; v[0] = ctx->clear_depth; return 1;
     case GL_STENCIL_CLEAR_VALUE: v[0] = ctx->clear_stencil; return 1;
     /* Buffer selection (alpha test and logic op: sgl_fragops_get above). */
@@ -413,7 +413,9 @@ const GLubyte *GLAPIENTRY glGetString(GLenum name)
     case GL_VENDOR: return (const GLubyte *)"softgl";
     case GL_RENDERER: return (const GLubyte *)"softgl (CPU)";
     /* Spec 6.1.11: "major.minor", then a space and vendor-specific information. */
-    case GL_VERSION: return (const GLubyte *)"1.5 softgl 0.1";
+    case GL_VERSION:
+        return (const GLubyte *)(SGL_STR(SGL_GL_VERSION_MAJOR) "." SGL_STR(
+            SGL_GL_VERSION_MINOR) " softgl 0.1");
     case GL_EXTENSIONS: return (const GLubyte *)extensions;
     default:
         sgl_error(ctx, GL_INVALID_ENUM);

@@ -119,7 +119,8 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
                     : format == GL_STENCIL_INDEX
                         ? ctx->pixel.index_shift != 0 || ctx->pixel.index_offset != 0
                         : sgl_pixel_transfer_rgba_active(ctx);
-    bool fast = format == GL_RGBA && type == GL_UNSIGNED_BYTE && ctx->fb.bytes_per_pixel == 4 &&
+    bool fast = format == GL_RGBA && type == GL_UNSIGNED_BYTE &&
+                ctx->fb.cf->channel == SGL_CHANNEL_UNORM8 && ctx->fb.bytes_per_pixel == 4 &&
                 !transfer;
     size_t row_bytes = sgl_pixel_row_bytes(ps, width, format, type);
     uint8_t *base = (uint8_t *)pixels + (size_t)ps->skip_rows * row_bytes +

@@ -15,11 +15,6 @@ static double clampd(double x)
     return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x);
 }
 
-static float clampf01(float x)
-{
-    return x < 0.0f ? 0.0f : (x > 1.0f ? 1.0f : x);
-}
-
 void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
 {
     PRELUDE(ctx);
@@ -74,10 +69,11 @@ void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
 {
     PRELUDE(ctx);
     SGL_SAVE(ctx, ClearColor, r, g, b, a);
-    ctx->clear_color[0] = clampf01(r);
-    ctx->clear_color[1] = clampf01(g);
-    ctx->clear_color[2] = clampf01(b);
-    ctx->clear_color[3] = clampf01(a);
+    /* Kept unclamped: a float colour buffer is cleared to the value as given (context.h). */
+    ctx->clear_color[0] = r;
+    ctx->clear_color[1] = g;
+    ctx->clear_color[2] = b;
+    ctx->clear_color[3] = a;
 }
 
 void GLAPIENTRY glClearDepth(GLclampd depth)
