@@ -26,6 +26,9 @@ target_include_directories(image_png_io PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_executable(imgcmp imgcmp.c)
 target_link_libraries(imgcmp PRIVATE image_png_io ${MATH_LIBRARY})
+# Full-precision values of 16-bit and float buffers (harness.c writes them).
+add_executable(hpcmp hpcmp.c)
+target_link_libraries(hpcmp PRIVATE ${MATH_LIBRARY})
 
 # The harness and helpers include GL headers, so they are compiled once per
 # variant. The Mesa variant's INCLUDE_DIRECTORIES is set outright, dropping
@@ -37,7 +40,7 @@ target_compile_definitions(image_harness_mesa PRIVATE IMAGE_MESA)
 add_library(image_harness_softgl OBJECT harness.c scene_util.c)
 target_include_directories(image_harness_softgl BEFORE PRIVATE "${SOFTGL_INCLUDE_DIR}")
 
-set(IMAGE_TARGETS imgcmp image_png_io image_harness_mesa image_harness_softgl)
+set(IMAGE_TARGETS imgcmp hpcmp image_png_io image_harness_mesa image_harness_softgl)
 
 file(GLOB IMAGE_SCENE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.c")
 list(SORT IMAGE_SCENE_SOURCES)
@@ -67,10 +70,62 @@ foreach(src IN LISTS IMAGE_SCENE_SOURCES)
       -DMESA=$<TARGET_FILE:${name}_mesa>
       -DSOFTGL=$<TARGET_FILE:${name}_softgl>
       -DIMGCMP=$<TARGET_FILE:imgcmp>
+      -DHPCMP=$<TARGET_FILE:hpcmp>
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${name}
       -DOUT=${CMAKE_BINARY_DIR}/test-output/image/${name}
       -P "${CMAKE_CURRENT_SOURCE_DIR}/run_scene.cmake")
   set_tests_properties(image.${name} PROPERTIES LABELS image TIMEOUT 120)
+endforeach()
+
+# 16-bit and float variants: these 8-bit scenes are rendered again into GL_UNSIGNED_SHORT and
+# GL_FLOAT buffers (the harness's IMAGE_BUFFER_TYPE), so every path that reads or writes the
+# colour buffer (fragment writes, blending, logic ops, masks, clears, glReadPixels,
+# glCopyPixels, glDrawPixels, glBitmap, glAccum, glCopyTexImage, row length, Y_UP) is compared
+# with Mesa at those precisions too: the PNG in 8 bits, the values in 16-bit units (hpcmp).
+set(IMAGE_WIDE_SCENES
+  format_rgba format_bgra format_argb format_rgb format_bgr format_row_length format_y_down
+  blend_factors blend_equation blend_transparent logic_op scissor_colormask colormask_prepass
+  alpha_test accum copypixels drawpixels_formats bitmap_text readpixels tex_copyteximage
+  fog_linear light_specular shade_flat_smooth stencil_ops)
+foreach(variant u16 float)
+  if(variant STREQUAL u16)
+    set(buffer_type GL_UNSIGNED_SHORT)
+  else()
+    set(buffer_type GL_FLOAT)
+  endif()
+  add_library(image_harness_mesa_${variant} OBJECT harness.c scene_util.c)
+  set_target_properties(image_harness_mesa_${variant} PROPERTIES
+    INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(image_harness_mesa_${variant} PRIVATE IMAGE_MESA
+    IMAGE_BUFFER_TYPE=${buffer_type})
+  add_library(image_harness_softgl_${variant} OBJECT harness.c scene_util.c)
+  target_include_directories(image_harness_softgl_${variant} BEFORE PRIVATE "${SOFTGL_INCLUDE_DIR}")
+  target_compile_definitions(image_harness_softgl_${variant} PRIVATE
+    IMAGE_BUFFER_TYPE=${buffer_type})
+  list(APPEND IMAGE_TARGETS image_harness_mesa_${variant} image_harness_softgl_${variant})
+  foreach(name IN LISTS IMAGE_WIDE_SCENES)
+    set(src "${CMAKE_CURRENT_SOURCE_DIR}/scenes/${name}.c")
+    set(vname ${name}_${variant})
+    add_executable(${vname}_mesa "${src}" $<TARGET_OBJECTS:image_harness_mesa_${variant}>)
+    set_target_properties(${vname}_mesa PROPERTIES INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(${vname}_mesa PRIVATE image_png_io "${OSMESA_LIBRARY}" ${MATH_LIBRARY})
+    target_compile_definitions(${vname}_mesa PRIVATE IMAGE_MESA)
+    add_executable(${vname}_softgl "${src}" $<TARGET_OBJECTS:image_harness_softgl_${variant}>)
+    target_include_directories(${vname}_softgl BEFORE PRIVATE "${SOFTGL_INCLUDE_DIR}")
+    target_link_libraries(${vname}_softgl PRIVATE softgl image_png_io ${MATH_LIBRARY})
+    list(APPEND IMAGE_TARGETS ${vname}_mesa ${vname}_softgl)
+    add_test(NAME image.${vname}
+      COMMAND "${CMAKE_COMMAND}"
+        -DNAME=${vname}
+        -DMESA=$<TARGET_FILE:${vname}_mesa>
+        -DSOFTGL=$<TARGET_FILE:${vname}_softgl>
+        -DIMGCMP=$<TARGET_FILE:imgcmp>
+        -DHPCMP=$<TARGET_FILE:hpcmp>
+        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work/${vname}
+        -DOUT=${CMAKE_BINARY_DIR}/test-output/image/${vname}
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/run_scene.cmake")
+    set_tests_properties(image.${vname} PROPERTIES LABELS image TIMEOUT 120)
+  endforeach()
 endforeach()
 
 foreach(t IN LISTS IMAGE_TARGETS)

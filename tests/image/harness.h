@@ -33,6 +33,17 @@ struct scene_desc {
      * 255 when .format has no alpha. 0 = same as .format. */
     GLenum mesa_format;
     int accum_bits;     /* accumulation buffer bits per channel; 0 = none */
+    /* Channel type of the client buffer given to OSMesaMakeCurrent:
+     * GL_UNSIGNED_BYTE (0 = default), GL_UNSIGNED_SHORT or GL_FLOAT. With the
+     * wider types the PNG gets each channel rounded to 8 bits (v / 257, or
+     * the float clamped to [0,1] times 255), and the harness also writes the
+     * buffer's values at full precision to OUTPUT.png.hp, which run_scene
+     * compares with hpcmp in 16-bit units. */
+    GLenum type;
+    /* With a wider type: the least number of distinct red values the buffer
+     * must hold (a gradient finer than 8 bits); the run fails below it.
+     * 0 = no check. */
+    int min_red_levels;
 };
 
 extern const struct scene_desc scene;

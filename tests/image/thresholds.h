@@ -29,4 +29,11 @@
  * allowed, a systematically wrong colour or a shifted object is not. */
 #define IMG_MIN_PSNR_DB 35.0
 
+/* Full-precision comparison of 16-bit and float colour buffers (hpcmp.c),
+ * in 16-bit units (1/65535), where the 8-bit comparison above cannot see
+ * whether the low bits are right. Set from measurement: TODO */
+#define IMG_HP_TOL 64
+#define IMG_HP_MIN_SHARE 0.99
+#define IMG_HP_MAX 65535.0
+
 #endif
