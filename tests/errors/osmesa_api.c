@@ -339,6 +339,259 @@ static void threads(void)
     CHECK(OSMesaGetCurrentContext() == NULL);
 }
 
+/* OSMesaMakeCurrent with every format x type pair. The "mesa" column is what Mesa 22.3's
+ * OSMesaMakeCurrent answers (probed, and proven again by this file's Mesa build); softgl
+ * answers the same except that it also takes OSMESA_BGR with the three channel types, which
+ * Mesa refuses (README). For each accepted pair: GL_*_BITS, OSMESA_TYPE, OSMesaGetColorBuffer
+ * and what a clear stores, at the buffer's precision. */
+static void buffer_types(void)
+{
+    static float mem[4 * 4 * 4]; /* 4x4 pixels of up to 16 bytes */
+    static const GLenum types[4] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_FLOAT,
+                                    GL_UNSIGNED_SHORT_5_6_5};
+    static const struct {
+        GLenum format;
+        int mesa[4], softgl[4]; /* accepted with types[0..3] */
+        int channels;           /* stored channels */
+        int order[4];           /* element of R, G, B, A in softgl's buffer (-1 none) */
+    } formats[] = {
+        {OSMESA_RGBA, {1, 1, 1, 0}, {1, 1, 1, 0}, 4, {0, 1, 2, 3}},
+        {OSMESA_BGRA, {1, 1, 1, 0}, {1, 1, 1, 0}, 4, {2, 1, 0, 3}},
+        {OSMESA_ARGB, {1, 1, 1, 0}, {1, 1, 1, 0}, 4, {1, 2, 3, 0}},
+        {OSMESA_RGB, {1, 1, 1, 0}, {1, 1, 1, 0}, 3, {0, 1, 2, -1}},
+        {OSMESA_BGR, {0, 0, 0, 0}, {1, 1, 1, 0}, 3, {2, 1, 0, -1}},
+        {OSMESA_RGB_565, {0, 0, 0, 1}, {0, 0, 0, 1}, 3, {-1, -1, -1, -1}},
+    };
+    for (size_t f = 0; f < T_COUNT(formats); f++)
+        for (int t = 0; t < 4; t++) {
+            t_item = (long)(f * 4 + (size_t)t);
+            OSMesaContext c = OSMesaCreateContextExt(formats[f].format, 16, 0, 0, NULL);
+            CHECK(c != NULL);
+            if (!c)
+                continue;
+            int want = T_MESA ? formats[f].mesa[t] : formats[f].softgl[t];
+            GLboolean ok = OSMesaMakeCurrent(c, mem, types[t], 4, 4);
+            CHECK(ok == (want ? GL_TRUE : GL_FALSE));
+            if (!ok) {
+                OSMesaDestroyContext(c);
+                continue;
+            }
+            int bits = types[t] == GL_UNSIGNED_SHORT ? 16 : types[t] == GL_FLOAT ? 32 : 8;
+            int a = formats[f].channels == 4 ? bits : 0;
+            if (types[t] == GL_UNSIGNED_SHORT_5_6_5) {
+                CHECK_GETI(GL_RED_BITS, 5);
+                CHECK_GETI(GL_GREEN_BITS, 6);
+                CHECK_GETI(GL_BLUE_BITS, 5);
+            } else {
+                CHECK_GETI(GL_RED_BITS, bits);
+                CHECK_GETI(GL_GREEN_BITS, bits);
+                CHECK_GETI(GL_BLUE_BITS, bits);
+            }
+            CHECK_GETI(GL_ALPHA_BITS, a);
+            GLint v = 0;
+            OSMesaGetIntegerv(OSMESA_TYPE, &v);
+            CHECK(v == (GLint)types[t]);
+            OSMesaGetIntegerv(OSMESA_FORMAT, &v);
+            CHECK(v == (GLint)formats[f].format);
+            GLint w = 0, h = 0, fmt = 0;
+            void *p = NULL;
+            CHECK(OSMesaGetColorBuffer(c, &w, &h, &fmt, &p) == GL_TRUE);
+            CHECK(w == 4 && h == 4 && fmt == (GLint)formats[f].format && p == (void *)mem);
+            /* A clear to (0.3, 0.6, 0.9, 0.5). Mesa 22.3 stores BGRA and ARGB 16-bit and float
+             * buffers in RGBA order and does not clear RGB 16-bit buffers at all; softgl keeps
+             * the format's order and clears them (README). */
+            int wide = types[t] == GL_UNSIGNED_SHORT || types[t] == GL_FLOAT;
+            int rgba_order = T_MESA && wide && formats[f].channels == 4;
+            int skip = T_MESA && formats[f].format == OSMESA_RGB && types[t] == GL_UNSIGNED_SHORT;
+            memset(mem, 0, sizeof mem);
+            glClearColor(0.3f, 0.6f, 0.9f, 0.5f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glFinish();
+            /* 16 bits: the float product 0.3f * 65535 = 19660.5 rounds up in Mesa's clear. */
+            static const unsigned short want16[4] = {19661, 39321, 58982, 32768};
+            static const float wantf[4] = {0.3f, 0.6f, 0.9f, 0.5f};
+            static const unsigned char want8[4] = {76, 153, 230, 128};
+            for (int k = 0; k < 4 && wide && !skip; k++) {
+                int e = rgba_order ? k : formats[f].order[k];
+                if (e < 0)
+                    continue;
+                if (types[t] == GL_UNSIGNED_SHORT)
+                    CHECK(((unsigned short *)mem)[e] == want16[k]);
+                else
+                    CHECK(mem[e] == wantf[k]);
+            }
+            for (int k = 0; k < 4 && types[t] == GL_UNSIGNED_BYTE; k++)
+                if (formats[f].order[k] >= 0)
+                    CHECK(((unsigned char *)mem)[formats[f].order[k]] == want8[k]);
+            t_drain(__FILE__, __LINE__);
+            OSMesaDestroyContext(c);
+        }
+    t_item = T_NO_ITEM;
+}
+
+/* Float and 16-bit buffers at work (Mesa 22.3 llvmpipe, probed): a float buffer keeps clears
+ * and blend results outside [0,1] (fragment colours themselves are clamped), reads them back
+ * clamped through glReadPixels and GL_COLOR_CLEAR_VALUE, and ignores the logic op; a 16-bit
+ * buffer does logic ops bitwise on the 16-bit values and reads back exactly. */
+static void buffer_precision(OSMesaContext ctx)
+{
+    static float mem[8 * 8 * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    CHECK(c && OSMesaMakeCurrent(c, mem, GL_FLOAT, 8, 8));
+    glClearColor(1.5f, -0.5f, 0.3f, 2.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    CHECK(mem[0] == 1.5f && mem[1] == -0.5f && mem[2] == 0.3f && mem[3] == 2.0f);
+    CHECK_GETF(GL_COLOR_CLEAR_VALUE, 1.0f, 0.0f, 0.3f, 1.0f);
+    float rp[4] = {0};
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, rp);
+    CHECK(rp[0] == 1.0f && rp[1] == 0.0f && t_close(rp[2], 0.3f) && rp[3] == 1.0f);
+    /* GL_ONE, GL_ONE: 0.7 + (0.6, 0.2, 1 (1.5 clamped), 0.6) is not clamped. */
+    glClearColor(0.7f, 0.7f, 0.7f, 0.7f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glColor4f(0.6f, 0.2f, 1.5f, 0.6f);
+    glRectf(-1, -1, 1, 1);
+    glDisable(GL_BLEND);
+    glFinish();
+    CHECK(t_close(mem[0], 1.3f) && t_close(mem[1], 0.9f) && t_close(mem[2], 1.7f) &&
+          t_close(mem[3], 1.3f));
+    /* A colour above 1 is clamped before it is written. */
+    glColor4f(1.7f, -0.3f, 0.25f, 3.0f);
+    glRectf(-1, -1, 1, 1);
+    glFinish();
+    CHECK(mem[0] == 1.0f && mem[1] == 0.0f && mem[2] == 0.25f && mem[3] == 1.0f);
+    /* The logic op does nothing to a float buffer: the source is written. */
+    glClearColor(0.5f, 0.25f, 0.125f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_COLOR_LOGIC_OP);
+    glLogicOp(GL_XOR);
+    glColor4f(0.25f, 0.25f, 0.25f, 0.25f);
+    glRectf(-1, -1, 1, 1);
+    glDisable(GL_COLOR_LOGIC_OP);
+    glFinish();
+    CHECK(mem[0] == 0.25f && mem[1] == 0.25f && mem[2] == 0.25f && mem[3] == 0.25f);
+    t_drain(__FILE__, __LINE__);
+    OSMesaDestroyContext(c);
+
+    unsigned short *m16 = (unsigned short *)mem;
+    c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    CHECK(c && OSMesaMakeCurrent(c, mem, GL_UNSIGNED_SHORT, 8, 8));
+    /* Colours are written as round(c * 65535), ties to even on the float product. */
+    glColor4f(1.0f / 3, 2.0f / 3, 0.1f, 0.9f);
+    glRectf(-1, -1, 1, 1);
+    glFinish();
+    CHECK(m16[0] == 21845 && m16[1] == 43690 && m16[2] == 6554 && m16[3] == 58982);
+    unsigned short us[4] = {0};
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_SHORT, us);
+    CHECK(us[0] == 21845 && us[1] == 43690 && us[2] == 6554 && us[3] == 58982);
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, rp);
+    CHECK(rp[0] == 21845.0f / 65535.0f && t_close(rp[2], 6554.0f / 65535.0f));
+    unsigned char ub[4] = {0};
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, ub);
+    CHECK(ub[0] == 85 && ub[1] == 170 && ub[2] == 26 && ub[3] == 230);
+    /* XOR on the 16-bit values: 0.25 (16384) on 0.5 (32768) gives 49152. */
+    glClearColor(0.5f, 0.25f, 0.125f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_COLOR_LOGIC_OP);
+    glLogicOp(GL_XOR);
+    glColor4f(0.25f, 0.25f, 0.25f, 0.25f);
+    glRectf(-1, -1, 1, 1);
+    glFinish();
+    CHECK(m16[0] == 49152 && m16[1] == 0 && m16[2] == 24576 && m16[3] == 49151);
+    glLogicOp(GL_INVERT);
+    glRectf(-1, -1, 1, 1);
+    glDisable(GL_COLOR_LOGIC_OP);
+    glFinish();
+    CHECK(m16[0] == 16383 && m16[1] == 65535 && m16[2] == 40959 && m16[3] == 16384);
+    /* Colour mask: red and blue only. */
+    glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_FALSE);
+    glColor4f(0.1f, 0.1f, 0.1f, 0.1f);
+    glRectf(-1, -1, 1, 1);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glFinish();
+    CHECK(m16[0] == 6554 && m16[1] == 65535 && m16[2] == 6554 && m16[3] == 16384);
+    t_drain(__FILE__, __LINE__);
+    OSMesaDestroyContext(c);
+    CHECK(OSMesaMakeCurrent(ctx, buf_a, GL_UNSIGNED_BYTE, T_W, T_H) == GL_TRUE);
+}
+
+/* OSMesaCreateContextAttribs: version and profile requests. Mesa 22.3 (probed) answers every
+ * request up to 4.5 in either profile with a 4.5 context and fails above 4.5, for a major
+ * version below 1, a negative minor version, an unknown profile or an unknown attribute.
+ * softgl fails the same, and also any request above the version it implements
+ * (glGetString(GL_VERSION)) and any core-profile request (README). */
+static void context_attribs(void)
+{
+    enum { UNSET = -100 };
+    static const struct {
+        int major, minor, profile; /* UNSET: attribute not given */
+        int mesa, softgl;          /* a context is returned */
+    } req[] = {
+        {UNSET, UNSET, UNSET, 1, 1},
+        {1, 0, UNSET, 1, 1},
+        {1, 0, OSMESA_COMPAT_PROFILE, 1, 1},
+        {1, 1, OSMESA_COMPAT_PROFILE, 1, 1},
+        {UNSET, 1, UNSET, 1, 1},
+        {1, 9, UNSET, 1, 0},
+        {2, 1, OSMESA_COMPAT_PROFILE, 1, 0},
+        {3, 3, OSMESA_COMPAT_PROFILE, 1, 0},
+        {4, 5, OSMESA_COMPAT_PROFILE, 1, 0},
+        {4, 6, OSMESA_COMPAT_PROFILE, 0, 0},
+        {1, 0, OSMESA_CORE_PROFILE, 1, 0},
+        {3, 2, OSMESA_CORE_PROFILE, 1, 0},
+        {3, 3, OSMESA_CORE_PROFILE, 1, 0},
+        {4, 5, OSMESA_CORE_PROFILE, 1, 0},
+        {4, 6, OSMESA_CORE_PROFILE, 0, 0},
+        {5, 0, OSMESA_CORE_PROFILE, 0, 0},
+        {0, 0, UNSET, 0, 0},
+        {-1, 0, UNSET, 0, 0},
+        {1, -1, UNSET, 0, 0},
+        {1, 0, 0x1234, 0, 0},
+    };
+    for (size_t i = 0; i < T_COUNT(req); i++) {
+        t_item = (long)i;
+        int a[16], n = 0;
+        a[n++] = OSMESA_FORMAT;
+        a[n++] = OSMESA_RGBA;
+        if (req[i].major != UNSET) {
+            a[n++] = OSMESA_CONTEXT_MAJOR_VERSION;
+            a[n++] = req[i].major;
+        }
+        if (req[i].minor != UNSET) {
+            a[n++] = OSMESA_CONTEXT_MINOR_VERSION;
+            a[n++] = req[i].minor;
+        }
+        if (req[i].profile != UNSET) {
+            a[n++] = OSMESA_PROFILE;
+            a[n++] = req[i].profile;
+        }
+        a[n] = 0;
+        OSMesaContext c = OSMesaCreateContextAttribs(a, NULL);
+        CHECK((c != NULL) == (T_MESA ? req[i].mesa : req[i].softgl));
+        OSMesaDestroyContext(c);
+    }
+    t_item = T_NO_ITEM;
+    /* softgl accepts exactly its own version: GL_VERSION starts with "major.minor". */
+    SPEC_ONLY({
+        OSMesaContext cur = OSMesaGetCurrentContext();
+        const char *ver = (const char *)glGetString(GL_VERSION);
+        int major = 0, minor = 0;
+        CHECK(ver && sscanf(ver, "%d.%d", &major, &minor) == 2);
+        int own[] = {OSMESA_CONTEXT_MAJOR_VERSION, major, OSMESA_CONTEXT_MINOR_VERSION, minor, 0};
+        int above[] = {OSMESA_CONTEXT_MAJOR_VERSION, major, OSMESA_CONTEXT_MINOR_VERSION,
+                       minor + 1, 0};
+        OSMesaContext c = OSMesaCreateContextAttribs(own, NULL);
+        CHECK(c != NULL);
+        OSMesaDestroyContext(c);
+        CHECK(OSMesaCreateContextAttribs(above, NULL) == NULL);
+        CHECK(OSMesaGetCurrentContext() == cur);
+    });
+    int bad[] = {0x9999, 1, 0};
+    CHECK(OSMesaCreateContextAttribs(bad, NULL) == NULL);
+}
+
 int main(void)
 {
     OSMesaContext ctx = t_setup();
@@ -348,6 +601,10 @@ int main(void)
     color_buffer(ctx);
     depth_buffer(ctx);
     switching(ctx);
+    buffer_types();
+    buffer_precision(ctx);
+    CHECK(OSMesaMakeCurrent(ctx, buf_a, GL_UNSIGNED_BYTE, T_W, T_H) == GL_TRUE);
+    context_attribs();
     threads();
     t_teardown(ctx);
     return t_finish();
