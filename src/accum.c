@@ -75,6 +75,7 @@ void sgl_accum(sgl_context *ctx, GLenum op, float value)
     float rgba[256 * 4];
     const float scale = value * 32767.0f;
     const float ret = value / 32767.0f;
+    const bool keep_range = ctx->fb.cf->channel == SGL_CHANNEL_FLOAT32;
     for (int y = r[1]; y < r[3]; y++) {
         for (int x0 = r[0]; x0 < r[2]; x0 += 256) {
             int n = r[2] - x0 < 256 ? r[2] - x0 : 256;
@@ -102,9 +103,16 @@ void sgl_accum(sgl_context *ctx, GLenum op, float value)
                     a[i] = to_short((float)a[i] * value);
                 break;
             default: /* GL_RETURN */
-                for (size_t i = 0; i < nc; i++) {
-                    float c = (float)a[i] * ret;
-                    rgba[i] = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
+                /* Clamped to [0,1] (spec 4.2.4), except into a float colour buffer, which
+                 * takes the value as it is (as Mesa 22.3 does). */
+                if (keep_range) {
+                    for (size_t i = 0; i < nc; i++)
+                        rgba[i] = (float)a[i] * ret;
+                } else {
+                    for (size_t i = 0; i < nc; i++) {
+                        float c = (float)a[i] * ret;
+                        rgba[i] = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
+                    }
                 }
                 sgl_fb_write_rgba(ctx, x0, y, n, rgba);
                 break;

@@ -340,8 +340,10 @@ void sgl_fb_read_color_values(const sgl_context *ctx, int x, int y, int n, sgl_p
         for (int i = 0; i < n; i++) {
             float f[4];
             fetch_float(&ctx->fb, x + i, y, f);
-            for (int c = 0; c < 4; c++)
+            for (int c = 0; c < 4; c++) {
                 out[4 * i + c] = sgl_pixel_value_f(f[c]);
+                out[4 * i + c].fprod = true;
+            }
         }
         return;
     }

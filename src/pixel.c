@@ -371,25 +371,34 @@ static double round_half_up(double v)
  *  signed depth: Mesa keeps the old ((2^b - 1) d - 1) / 2 form: GL_BYTE and GL_SHORT store
  *  (trunc((2^b - 1) d) - 1) / 2, GL_INT trunc((2^31 - 1) d) (depth 0.3 -> 37, 9829, 644245055).
  *  GL_FLOAT: f.
+ *  From a float colour buffer (fprod) the 8- and 16-bit types round the float product f * max
+ *  to even instead (Mesa: 0.9f as GL_UNSIGNED_BYTE is 230, as GL_UNSIGNED_SHORT 58982).
  *  Indices are stored as integers, masked to the type's width. */
 static uint32_t value_to_elem(const type_info *t, const sgl_pixel_value *v, bool index,
                               bool depth)
 {
     double d = v->d;
+    bool fp = v->fprod && !index && !depth;
     switch (t->type) {
     case GL_UNSIGNED_BYTE:
-        return index ? (v->u32 & 0xffu) : (uint32_t)round_half_up(d * 255.0);
+        return index ? (v->u32 & 0xffu)
+               : fp  ? (uint32_t)lrintf(v->f * 255.0f)
+                     : (uint32_t)round_half_up(d * 255.0);
     case GL_BYTE: {
         int b = index ? (int)(v->u32 & 0xff)
                 : depth ? ((int)(255.0f * (float)d) - 1) / 2
+                : fp    ? (int)lrintf(v->f * 127.0f)
                         : (int)round_half_up(d * 127.0);
         return (uint32_t)b & 0xffu;
     }
     case GL_UNSIGNED_SHORT:
-        return index ? (v->u32 & 0xffffu) : (uint32_t)round_half_up(d * 65535.0);
+        return index ? (v->u32 & 0xffffu)
+               : fp  ? (uint32_t)lrintf(v->f * 65535.0f)
+                     : (uint32_t)round_half_up(d * 65535.0);
     case GL_SHORT: {
         int s = index ? (int)(v->u32 & 0xffff)
                 : depth ? ((int)(65535.0f * (float)d) - 1) / 2
+                : fp    ? (int)lrintf(v->f * 32767.0f)
                         : (int)round_half_up(d * 32767.0);
         return (uint32_t)s & 0xffffu;
     }
@@ -416,7 +425,8 @@ static sgl_pixel_value component(const sgl_pixel_value *px, int comp)
          * float form sums in float as Mesa does. */
         double sum = px[0].d + px[1].d + px[2].d;
         float fsum = px[0].f + px[1].f + px[2].f;
-        sgl_pixel_value v = {sum > 1.0 ? 1.0 : sum, fsum > 1.0f ? 1.0f : fsum, 0, false};
+        sgl_pixel_value v = {sum > 1.0 ? 1.0 : sum, fsum > 1.0f ? 1.0f : fsum, 0, false,
+                             px[0].fprod};
         return v;
     }
     return comp <= C_A ? px[comp] : px[0];

@@ -55,12 +55,15 @@ typedef struct sgl_pixel_value {
     float f;       /* what GL_FLOAT stores */
     uint32_t u32;  /* exact GL_UNSIGNED_INT result when exact; the index for index formats */
     bool exact;
+    bool fprod;    /* read from a float colour buffer: the 8- and 16-bit types take f * max
+                      rounded in float, ties to even, as Mesa 22.3 converts float colours
+                      (0.3f as GL_UNSIGNED_BYTE is 76, not 77) */
 } sgl_pixel_value;
 
 /* A float value with no exact integer form. */
 static inline sgl_pixel_value sgl_pixel_value_f(float v)
 {
-    sgl_pixel_value p = {v, v, 0, false};
+    sgl_pixel_value p = {v, v, 0, false, false};
     return p;
 }
 

@@ -394,12 +394,13 @@ static float clamp01(float x)
 
 /* A [0,1] value kept in `bits` bits (round to nearest), expanded to 8 bits by bit replication,
  * which is how a UNORM value of fewer bits reads back as 8 bits in Mesa (5 bits: v << 3 | v >> 2;
- * 1 bit: 0 or 255). */
+ * 1 bit: 0 or 255). 8 bits: the float product rounded to even, as Mesa 22.3 stores float texel
+ * data and copies from float colour buffers (0.3f gives 76, not 77; measured). */
 static uint8_t quantize(float x, int bits)
 {
     x = clamp01(x);
     if (bits >= 8)
-        return (uint8_t)(x * 255.0f + 0.5f);
+        return (uint8_t)lrintf(x * 255.0f);
     unsigned max = (1u << bits) - 1u;
     unsigned q = (unsigned)(x * (float)max + 0.5f);
     unsigned out = 0;

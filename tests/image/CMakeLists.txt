@@ -82,10 +82,15 @@ endforeach()
 # colour buffer (fragment writes, blending, logic ops, masks, clears, glReadPixels,
 # glCopyPixels, glDrawPixels, glBitmap, glAccum, glCopyTexImage, row length, Y_UP) is compared
 # with Mesa at those precisions too: the PNG in 8 bits, the values in 16-bit units (hpcmp).
+# drawpixels_formats is not among them: Mesa 22.3 converts packed pixel types through 8 bits
+# before writing them to a 16-bit or float buffer (a 5-bit 28 lands as 231/255, not 28/31) and
+# leaves pixel-transfer results above 1 unclamped in float buffers; softgl converts at full
+# precision and clamps, as GL 1.x specifies (README).
 set(IMAGE_WIDE_SCENES
   format_rgba format_bgra format_argb format_rgb format_bgr format_row_length format_y_down
   blend_factors blend_equation blend_transparent logic_op scissor_colormask colormask_prepass
-  alpha_test accum copypixels drawpixels_formats bitmap_text readpixels tex_copyteximage
+  alpha_test accum copypixels drawpixels_zoom drawpixels_fragment_ops bitmap_text readpixels
+  tex_copyteximage
   fog_linear light_specular shade_flat_smooth stencil_ops)
 foreach(variant u16 float)
   if(variant STREQUAL u16)
