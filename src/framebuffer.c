@@ -356,6 +356,7 @@ void sgl_fb_read_color_values(const sgl_context *ctx, int x, int y, int n, sgl_p
             v->f = (float)s.v[c] * (1.0f / (float)s.max[c]);
             /* Bit replication to 32 bits: (2^32 - 1) / 255 and / 65535 are integers. */
             v->exact = s.max[c] == 255 || s.max[c] == 65535;
+            v->fprod = false;
             v->u32 = (uint32_t)s.v[c] * (s.max[c] == 65535 ? 65537u : 16843009u);
         }
     }
@@ -370,6 +371,7 @@ void sgl_fb_read_depth_values(const sgl_context *ctx, int x, int y, int n, sgl_p
         v->d = (double)z / (double)fb->depth_max;
         v->f = (float)v->d;
         v->exact = true;
+        v->fprod = false;
         /* Bit replication is round(z * (2^32 - 1) / depth_max) for these widths. */
         v->u32 = fb->depth_bits == 32 ? z
                  : fb->depth_bits == 24 ? (z << 8) | (z >> 16)
