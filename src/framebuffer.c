@@ -207,12 +207,27 @@ static void clear_color(sgl_context *ctx, const int r[4])
     if (none)
         return;
     size_t stride = (size_t)(fb->row_length > 0 ? fb->row_length : fb->width) * (size_t)bpp;
+    int w = r[2] - r[0];
+    size_t row_bytes = (size_t)w * (size_t)bpp;
+    const uint8_t *first = NULL; /* the first row cleared, when every byte is written */
     for (int y = r[1]; y < r[3]; y++) {
         int mem_row = fb->y_up ? y : fb->height - 1 - y;
         uint8_t *row = (uint8_t *)fb->color + (size_t)mem_row * stride + (size_t)r[0] * bpp;
-        int w = r[2] - r[0];
         if (full && bpp == 4 && px[0] == px[1] && px[1] == px[2] && px[2] == px[3]) {
-            memset(row, px[0], (size_t)w * 4);
+            memset(row, px[0], row_bytes);
+            continue;
+        }
+        if (full) {
+            /* Unmasked: the first row is the pixel doubled until it fills the row, every other
+             * row a copy of it (memory speed for any pixel size). */
+            if (first) {
+                memcpy(row, first, row_bytes);
+                continue;
+            }
+            memcpy(row, px, (size_t)bpp);
+            for (size_t k = (size_t)bpp; k < row_bytes; k *= 2)
+                memcpy(row + k, row, k < row_bytes - k ? k : row_bytes - k);
+            first = row;
             continue;
         }
         for (int x = 0; x < w; x++) {
