@@ -504,6 +504,7 @@ SGL_WRITE_565_TEMPLATE(1)
 SGL_WRITE_WIDE_TEMPLATE(u16, uint16_t, SGL_TO_UNORM16)
 SGL_WRITE_WIDE_TEMPLATE(f32, float, SGL_AS_FLOAT)
 #undef SGL_AS_FLOAT
+#undef SGL_TO_UNORM16
 #undef SGL_WRITE_WIDE_TEMPLATE
 
 static sgl_write_fn pick_write(GLenum format, bool masked)
@@ -609,9 +610,11 @@ SGL_READ_565_TEMPLATE(565_8, 1)
 #undef SGL_READ_565_TEMPLATE
 
 /* 16-bit and float destinations: as integers 0..65535 (16-bit logic ops) or as floats
- * (blending; float buffers unclamped). Channels not stored read as the maximum (alpha 1). */
-#define SGL_READ_WIDE_TEMPLATE(name, elem, out_t, one, convert)                                   \
-    static void read_##name(const sgl_context *ctx, const sgl_frag_block *b, out_t d[4][64])      \
+ * (blending; float buffers unclamped). nch: channels stored, r, g, b (and a) at rs->src_off[];
+ * without alpha it reads as the maximum (alpha 1). */
+#define SGL_READ_WIDE_TEMPLATE(name, nch, elem, out_t, one, convert)                              \
+    static void read_##name##_##nch(const sgl_context *ctx, const sgl_frag_block *b,              \
+                                    out_t d[4][64])                                               \
     {                                                                                             \
         const struct sgl_raster_state *rs = ctx->raster;                                          \
         const int bpp = ctx->fb.bytes_per_pixel;                                                  \
@@ -621,23 +624,25 @@ SGL_READ_565_TEMPLATE(565_8, 1)
             const uint8_t *px = rs->color_base +                                                  \
                                 (ptrdiff_t)(b->y + p / SGL_BLOCK) * rs->color_stride +            \
                                 (ptrdiff_t)(b->x + p % SGL_BLOCK) * bpp;                          \
-            for (int c = 0; c < 4; c++) {                                                         \
+            for (int c = 0; c < (nch); c++) {                                                     \
                 elem v;                                                                           \
-                if (rs->src_off[c] < 0) {                                                         \
-                    d[c][p] = one;                                                                \
-                    continue;                                                                     \
-                }                                                                                 \
                 memcpy(&v, px + rs->src_off[c] * (int)sizeof(elem), sizeof v);                    \
                 d[c][p] = convert(v);                                                             \
             }                                                                                     \
+            if ((nch) == 3)                                                                       \
+                d[3][p] = one;                                                                    \
         }                                                                                         \
     }
 #define SGL_U16_INT(v) ((int32_t)(v))
 #define SGL_U16_FLOAT(v) ((float)(v) * (1.0f / 65535.0f))
 #define SGL_F32_FLOAT(v) (v)
-SGL_READ_WIDE_TEMPLATE(u16, uint16_t, int32_t, 65535, SGL_U16_INT)
-SGL_READ_WIDE_TEMPLATE(u16_float, uint16_t, float, 1.0f, SGL_U16_FLOAT)
-SGL_READ_WIDE_TEMPLATE(f32_float, float, float, 1.0f, SGL_F32_FLOAT)
+#define SGL_READ_WIDE_VARIANTS(nch)                                                               \
+    SGL_READ_WIDE_TEMPLATE(u16, nch, uint16_t, int32_t, 65535, SGL_U16_INT)                       \
+    SGL_READ_WIDE_TEMPLATE(u16_float, nch, uint16_t, float, 1.0f, SGL_U16_FLOAT)                  \
+    SGL_READ_WIDE_TEMPLATE(f32_float, nch, float, float, 1.0f, SGL_F32_FLOAT)
+SGL_READ_WIDE_VARIANTS(3)
+SGL_READ_WIDE_VARIANTS(4)
+#undef SGL_READ_WIDE_VARIANTS
 #undef SGL_U16_INT
 #undef SGL_U16_FLOAT
 #undef SGL_F32_FLOAT
@@ -868,12 +873,13 @@ static void blend_coeffs_float(GLenum f, int c, const float k[4], float t[6])
 static void validate_blend_wide(sgl_context *ctx)
 {
     struct sgl_raster_state *rs = ctx->raster;
-    bool is16 = ctx->fb.cf->channel == SGL_CHANNEL_UNORM16;
-    rs->read_dst_float = is16 ? read_u16_float : read_f32_float;
+    bool is16 = ctx->fb.cf->channel == SGL_CHANNEL_UNORM16, rgb = ctx->fb.cf->channels == 3;
+    rs->read_dst_float = is16 ? (rgb ? read_u16_float_3 : read_u16_float_4)
+                              : (rgb ? read_f32_float_3 : read_f32_float_4);
     if (sgl_enable_extra_get(ctx, GL_COLOR_LOGIC_OP)) {
         if (is16 && ctx->logic_op != GL_COPY) {
             rs->blend = pick_logic(ctx->logic_op);
-            rs->read_dst = read_u16;
+            rs->read_dst = rgb ? read_u16_3 : read_u16_4;
         }
         return;
     }
