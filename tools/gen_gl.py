@@ -346,6 +346,8 @@ def gen_proc_table(reg, claims, osmesa, project):
     w('#include "proc_table.h"')
     w("")
     w('const char sgl_gl_version_string[] = "%s softgl %s";' % (claims.version, project))
+    major, minor = claims.version.split(".")
+    w("const int sgl_gl_version_major = %d, sgl_gl_version_minor = %d;" % (int(major), int(minor)))
     w("")
     w("const char sgl_gl_extensions_string[] =")
     exts = claims.extensions

@@ -14,6 +14,7 @@
 #include "proc_table.h"
 
 const char sgl_gl_version_string[] = "1.1 softgl 0.1";
+const int sgl_gl_version_major = 1, sgl_gl_version_minor = 1;
 
 const char sgl_gl_extensions_string[] =
     "GL_ARB_multitexture "

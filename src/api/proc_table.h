@@ -20,6 +20,8 @@ extern const size_t sgl_proc_table_size;
 /* glGetString(GL_VERSION): "1.1 softgl 0.1", the highest version all of whose commands are
  * exported (gl_extensions.txt), then the library's name and version (CMakeLists.txt). */
 extern const char sgl_gl_version_string[];
+/* The same version as numbers: OSMesaCreateContextAttribs accepts requests up to it. */
+extern const int sgl_gl_version_major, sgl_gl_version_minor;
 /* The advertised extensions, space-separated, as glGetString(GL_EXTENSIONS) returns them. */
 extern const char sgl_gl_extensions_string[];
 
