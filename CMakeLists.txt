@@ -11,11 +11,20 @@ endif()
 option(SOFTGL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SOFTGL_TESTS "Build the tests (image tests need Mesa's OSMesa)" ON)
 option(SOFTGL_BENCH "Build the benchmark programs" ON)
+option(SOFTGL_FUZZ "Build the libFuzzer programs of tests/fuzz and their timed runs (clang)" OFF)
 
 set(SOFTGL_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
 include(GNUInstallDirs)
 
 add_compile_options(-Wall -Wextra)
+# A fuzzing build (tests/fuzz, `./build.sh fuzz`) instruments everything it compiles: libFuzzer
+# steers by the coverage of the library, GLUT and tool code the inputs reach, and ASan and UBSan
+# turn a wrong access or undefined operation into a reported crash.
+if(SOFTGL_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # Sanitizers travel with the softgl targets (PUBLIC), so every program linked against softgl is
 # instrumented while the Mesa-linked reference programs of the tests are not (Mesa itself is not
 # built for them and would report its own leaks).
@@ -71,6 +80,9 @@ if(SOFTGL_TESTS)
       add_subdirectory(${d})
     endif()
   endforeach()
+elseif(SOFTGL_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()
 # GLU tests (after tests/image: they reuse its imgcmp and harness).
 if(SOFTGL_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/glu/CMakeLists.txt)

@@ -18,6 +18,8 @@ sgl_glut_state sgl_glut = {
     .key_repeat = GLUT_KEY_REPEAT_DEFAULT,
 };
 
+void (*sgl_glut_fatal_hook)(void);
+
 static const char *prog(void)
 {
     return sgl_glut.program_name ? sgl_glut.program_name : "program";
@@ -31,6 +33,8 @@ void sgl_glut_fatal(const char *fmt, ...)
     vfprintf(stderr, fmt, ap);
     va_end(ap);
     fputc('\n', stderr);
+    if (sgl_glut_fatal_hook)
+        sgl_glut_fatal_hook();
     exit(1);
 }
 

@@ -148,6 +148,9 @@ extern sgl_glut_state sgl_glut;
 
 /* glut_init.c */
 void sgl_glut_fatal(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
+/* tests/fuzz: when set, sgl_glut_fatal calls it (after the message) instead of exiting; it must
+ * not return (the fuzzer longjmps back to take the next input). */
+extern void (*sgl_glut_fatal_hook)(void);
 void sgl_glut_warning(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* exits with a message unless glutInit ran: `what` names the entry point */
 void sgl_glut_require_init(const char *what);

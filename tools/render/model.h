@@ -44,6 +44,10 @@ struct model *model_load(const char *prog, const char *path);
  * line naming the texture file and why (missing or unsupported ones only warn). */
 int model_load_textures(struct model *m);
 void model_free(struct model *m);
+/* For tests/fuzz: a model of a scene the caller built in memory and keeps (model_free leaves
+ * it alone), checked as model_load checks an imported one; NULL if it has no meshes. */
+struct aiScene;
+struct model *model_from_scene(const char *prog, const char *path, const struct aiScene *scene);
 
 unsigned long model_triangles(const struct model *m); /* drawn per frame */
 int model_light_count(const struct model *m, const struct model_view *v); /* lights in use */

@@ -1,0 +1,48 @@
+/* image_fuzzer.c - softgl-render's texture decoder (tools/render/image_load.c) on arbitrary
+ * bytes: PNG (libpng), JPEG (libjpeg), BMP and TGA (our readers), picked by content as a
+ * model's embedded texture is. Checks the decoder's contract beyond "no crash": a success gives
+ * a size in 1..16384 per side with every one of its width * height * 4 bytes readable (ASan
+ * sees a short buffer), a failure a known status, a reason and an empty image. */
+#include "fuzz_target.h"
+
+#include "image_load.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+    (void)argc;
+    (void)argv;
+    sgl_fuzz_quiet();
+    return 0;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    struct sgl_image img;
+    char err[256];
+    err[0] = '\0';
+    memset(&img, 0x5a, sizeof img); /* the decoder must set every field itself */
+    int rc = sgl_image_decode(data, size, &img, err, sizeof err);
+    if (rc == SGL_IMAGE_OK) {
+        if (img.width < 1 || img.height < 1 || img.width > 16384 || img.height > 16384 ||
+            !img.rgba)
+            abort();
+        /* touch every byte: a buffer shorter than the size claims is an ASan report */
+        unsigned sum = 0;
+        size_t n = (size_t)img.width * (size_t)img.height * 4;
+        for (size_t i = 0; i < n; i++)
+            sum += img.rgba[i];
+        volatile unsigned sink = sum;
+        (void)sink;
+    } else {
+        if (rc != SGL_IMAGE_BAD && rc != SGL_IMAGE_UNSUPPORTED)
+            abort(); /* SGL_IMAGE_MISSING is for files only */
+        if (img.rgba || img.width || img.height || !err[0] || !memchr(err, '\0', sizeof err))
+            abort();
+    }
+    sgl_image_free(&img);
+    return 0;
+}

@@ -1,0 +1,40 @@
+# run_fuzzer.cmake - one bounded libFuzzer run (the fuzz.libfuzzer.* tests), as
+#   cmake -DFUZZER=prog -DCORPUS=dir -DWORK=dir -DSECONDS=n -DMAX_LEN=n [-DDICT=file] -P this
+# The repository's corpus is read only; what the run finds new goes to WORK/corpus, and a
+# crashing, leaking, hanging or memory-hungry input to WORK/artifacts, whose name the failure
+# prints: add it to the corpus as a regression once fixed.
+foreach(v FUZZER CORPUS WORK SECONDS MAX_LEN)
+  if(NOT DEFINED ${v})
+    message(FATAL_ERROR "run_fuzzer.cmake: -D${v}=... missing")
+  endif()
+endforeach()
+if(NOT IS_DIRECTORY "${CORPUS}")
+  message(FATAL_ERROR "no seed corpus at ${CORPUS}")
+endif()
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}/corpus" "${WORK}/artifacts")
+set(args -max_total_time=${SECONDS} -max_len=${MAX_LEN}
+    # a single input taking 10 s is a hang; 2 GiB is far beyond what any input should need
+    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${WORK}/artifacts/)
+if(DICT)
+  list(APPEND args -dict=${DICT})
+endif()
+execute_process(COMMAND "${FUZZER}" ${args} "${WORK}/corpus" "${CORPUS}"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
+file(WRITE "${WORK}/log.txt" "${log}")
+file(GLOB found "${WORK}/artifacts/*")
+if(NOT rc EQUAL 0 OR found)
+  message("${log}")
+  message(FATAL_ERROR "${FUZZER} failed (exit ${rc}); inputs that fail: ${found}\n"
+                      "Replay one: ${FUZZER} FILE; once fixed, add it to ${CORPUS}/")
+endif()
+# success: the last lines (coverage, executions per second, peak memory) are enough
+string(REGEX MATCHALL "[^\n]*\n" lines "${log}")
+list(LENGTH lines n)
+math(EXPR from "${n} - 12")
+if(from LESS 0)
+  set(from 0)
+endif()
+list(SUBLIST lines ${from} -1 tail)
+string(JOIN "" tail ${tail})
+message("${tail}")
