@@ -5,6 +5,8 @@
 #                      showcase.png (the main job)
 #   ./build.sh test    build and run every test (ctest); needs Mesa's OSMesa as the reference
 #   ./build.sh asan    the same tests in a separate AddressSanitizer+UBSan build (build-asan/)
+#   ./build.sh fuzz    the libFuzzer targets of tests/fuzz, built with clang in build-fuzz/ and run
+#                      for FUZZ_SECONDS (default 30) each on their corpus; `test` ends with it
 # BUILD_DIR overrides the build directory (default: build), BUILD_TYPE the CMake build type
 # (default Release; RelWithDebInfo for asan).
 set -euo pipefail
@@ -15,8 +17,11 @@ build=${BUILD_DIR:-build}
 case "$job" in
 run) pkgs="cmake make gcc pkg-config libpng-dev" ;;
 test | asan) pkgs="cmake make gcc g++ clang pkg-config libpng-dev libosmesa6-dev" ;;
-*) echo "usage: $0 run|test|asan" >&2; exit 2 ;;
+fuzz) pkgs="cmake make clang pkg-config libpng-dev" ;;
+*) echo "usage: $0 run|test|asan|fuzz" >&2; exit 2 ;;
 esac
+# tests/fuzz: clang's libFuzzer runtime (Debian ships it apart from clang)
+case "$job" in test | fuzz) pkgs="$pkgs libclang-rt-14-dev" ;; esac
 # tests/glut: the classic GLUT programs' references run on freeglut + Mesa under Xvfb.
 case "$job" in test | asan) pkgs="$pkgs xvfb xauth freeglut3-dev libglu1-mesa-dev" ;; esac
 # softgl-glut's X11 window backend (Xlib, MIT-SHM); tests/glut_backend drives a real window under
@@ -51,6 +56,17 @@ configure() { # dir, extra cmake args
     cmake --build "$1" -j "$jobs"
 }
 
+# The libFuzzer targets in their own clang build (every source instrumented, tests/fuzz only),
+# each run for FUZZ_SECONDS on its corpus: ctest label fuzz, two at a time.
+fuzz() {
+    local dir=${FUZZ_BUILD_DIR:-build-fuzz}
+    CC=clang cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOFTGL_TESTS=OFF \
+        -DSOFTGL_BENCH=OFF -DSOFTGL_SANITIZE=OFF -DSOFTGL_FUZZ=ON \
+        -DSOFTGL_FUZZ_SECONDS="${FUZZ_SECONDS:-30}" >/dev/null
+    cmake --build "$dir" -j "$jobs" --target sgl_fuzzers
+    ctest --test-dir "$dir" -L fuzz --output-on-failure --no-tests=error -j "$jobs"
+}
+
 case "$job" in
 run)
     configure "$build" -DSOFTGL_TESTS=OFF -DSOFTGL_BENCH=OFF -DSOFTGL_SANITIZE=OFF
@@ -59,6 +75,10 @@ run)
 test)
     configure "$build" -DSOFTGL_TESTS=ON -DSOFTGL_BENCH=ON -DSOFTGL_SANITIZE=OFF
     ctest --test-dir "$build" --output-on-failure --no-tests=error -j "$jobs"
+    fuzz
+    ;;
+fuzz)
+    fuzz
     ;;
 asan)
     build=${BUILD_DIR:-build-asan}

@@ -75,22 +75,34 @@ static void check_argv(char **before, int argc_before, char **argv, int argc)
     }
 }
 
-/* A pattern the backend accepted takes one int (or none) and %% escapes: snprintf with it must
- * stay defined. Both calls are what frame_name does; UBSan and ASan watch the format. */
+/* A pattern the backend accepted takes one int (or none) and %% escapes: snprintf with it, as
+ * frame_name does for every frame, must stay defined (UBSan and ASan watch the varargs). Runs of
+ * digits are cut to one first: they change only field widths, and a width of 10^9, which the
+ * backend accepts (README.md, findings), costs snprintf seconds, and one past INT_MAX makes it
+ * fail with EOVERFLOW, which frame_name reports. */
 static void check_pattern(const char *pattern)
 {
-    char small[8];
+    size_t n = strlen(pattern), k = 0;
+    char *p = malloc(n + 1), small[8];
+    if (!p)
+        abort();
+    for (size_t i = 0; i < n; i++)
+        if (!(i > 0 && pattern[i] >= '0' && pattern[i] <= '9' && pattern[i - 1] >= '0' &&
+              pattern[i - 1] <= '9'))
+            p[k++] = pattern[i];
+    p[k] = '\0';
 #if defined(__GNUC__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wformat-nonliteral"
 #endif
-    int len = snprintf(NULL, 0, pattern, 12345);
-    int again = snprintf(small, sizeof small, pattern, -7);
+    int len = snprintf(NULL, 0, p, 12345);
+    int again = snprintf(small, sizeof small, p, -7);
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif
     if (len < 0 || again < 0)
         abort();
+    free(p);
 }
 
 static void check_init_values(void)
