@@ -195,6 +195,17 @@ def main():
         "-direct", "-indirect", "-gldebug", "arg"))
     put("glut_env", "geometry_position_only", env("f%%%05x.png", "1", "x", "-geometry", "-0-0"))
     put("glut_env", "geometry_equals_size", env("f.png", "100", "enter", "-geometry", "=320x200"))
+    # rejected ones: softgl-glut stops with a message (the harness's fatal hook jumps back)
+    put("glut_env", "rejected_pattern_string", env("out%s.png"))
+    put("glut_env", "rejected_frames", env("f.png", "-3"))
+    put("glut_env", "rejected_key", env("f.png", "2", "a,nosuchkey,b"))
+    put("glut_env", "rejected_click", env("f.png", "2", "click:1"))
+    put("glut_env", "rejected_display_without_name", env("f.png", "", "", "-display"))
+    put("glut_env", "malformed_geometry", env("f.png", "", "", "-geometry", "12x"))
+    # regression (found by glut_env_fuzzer): a signed offset of INT_MIN counted from the right
+    # edge overflowed int in glutInit (UBSan: signed integer overflow in glut_init.c)
+    put("glut_env", "regression_geometry_offset_int_min",
+        env("f.png", "", "", "-geometry", "--2147483648--2147483648"))
 
     # options: softgl-render's argv[1..], NUL-separated
     def args(*a):

@@ -40,13 +40,13 @@
 
 /* ---- the temporary texture directory ---- */
 
-static char dir[64];
+static char dir[256];
 static int check_gl_errors; /* SGL_FUZZ_GL_ERRORS=1 */
 static const char *const files[] = {"tex.png", "tex.bmp", "tex.tga", "bad.png", "sub/tex.bmp"};
 
 static void write_file(const char *name, const void *data, size_t n)
 {
-    char path[256];
+    char path[512];
     snprintf(path, sizeof path, "%s/%s", dir, name);
     FILE *f = fopen(path, "wb");
     if (!f || fwrite(data, 1, n, f) != n || fclose(f) != 0) {
@@ -57,7 +57,7 @@ static void write_file(const char *name, const void *data, size_t n)
 
 static void remove_dir(void)
 {
-    char path[256];
+    char path[512];
     for (size_t i = 0; i < sizeof files / sizeof *files; i++) {
         snprintf(path, sizeof path, "%s/%s", dir, files[i]);
         unlink(path);
@@ -474,7 +474,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     static const char *const paths[] = {"model.obj", "model.gltf", "model.GLB", "sub/model.dae",
                                         "model"};
     sgl_fuzz_bytes b = {data, size};
-    char path[128];
+    char path[512];
     snprintf(path, sizeof path, "%s/%s", dir, paths[sgl_fuzz_below(&b, 5)]);
     struct aiScene *s = alloc(sizeof *s);
     build_textures(&b, s);
@@ -523,8 +523,8 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     (void)argc;
     (void)argv;
     const char *tmp = getenv("TMPDIR");
-    snprintf(dir, sizeof dir, "%s/sgl-model-fuzz-XXXXXX", tmp && strlen(tmp) < 32 ? tmp : "/tmp");
-    char sub[96];
+    snprintf(dir, sizeof dir, "%s/sgl-model-fuzz-XXXXXX", tmp && strlen(tmp) < 160 ? tmp : "/tmp");
+    char sub[512];
     if (!mkdtemp(dir)) {
         perror("model_fuzzer: temporary directory");
         abort();

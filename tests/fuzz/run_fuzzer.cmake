@@ -19,7 +19,9 @@ set(args -max_total_time=${SECONDS} -max_len=${MAX_LEN}
 if(DICT)
   list(APPEND args -dict=${DICT})
 endif()
-execute_process(COMMAND "${FUZZER}" ${args} "${WORK}/corpus" "${CORPUS}"
+# TMPDIR: a target's scratch files (model_fuzzer's texture directory) stay in WORK even when a
+# crash leaves them behind
+execute_process(COMMAND ${CMAKE_COMMAND} -E env TMPDIR=${WORK} "${FUZZER}" ${args} "${WORK}/corpus" "${CORPUS}"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE log ERROR_VARIABLE log)
 file(WRITE "${WORK}/log.txt" "${log}")
 file(GLOB found "${WORK}/artifacts/*")
