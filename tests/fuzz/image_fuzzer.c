@@ -1,8 +1,8 @@
 /* image_fuzzer.c - softgl-render's texture decoder (tools/render/image_load.c) on arbitrary
  * bytes: PNG (libpng), JPEG (libjpeg), BMP and TGA (our readers), picked by content as a
  * model's embedded texture is. Checks the decoder's contract beyond "no crash": a success gives
- * a size in 1..16384 per side with every one of its width * height * 4 bytes readable (ASan
- * sees a short buffer), a failure a known status, a reason and an empty image. */
+ * a size in 1..16384 per side and a buffer reaching to the end of its last row (ASan sees a
+ * short one), a failure a known status, a reason and an empty image. */
 #include "fuzz_target.h"
 
 #include "image_load.h"
@@ -30,11 +30,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (img.width < 1 || img.height < 1 || img.width > 16384 || img.height > 16384 ||
             !img.rgba)
             abort();
-        /* touch every byte: a buffer shorter than the size claims is an ASan report */
+        /* the first and last byte of every row: a buffer shorter than the size claims is an
+         * ASan report; every byte would cost a second for a 16384x16384 image of a few
+         * run-length bytes */
         unsigned sum = 0;
-        size_t n = (size_t)img.width * (size_t)img.height * 4;
-        for (size_t i = 0; i < n; i++)
-            sum += img.rgba[i];
+        size_t row = (size_t)img.width * 4;
+        for (size_t y = 0; y < (size_t)img.height; y++)
+            sum += img.rgba[y * row] + img.rgba[y * row + row - 1];
         volatile unsigned sink = sum;
         (void)sink;
     } else {

@@ -14,8 +14,10 @@ endif()
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}/corpus" "${WORK}/artifacts")
 set(args -max_total_time=${SECONDS} -max_len=${MAX_LEN}
-    # a single input taking 10 s is a hang; 2 GiB is far beyond what any input should need
-    -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${WORK}/artifacts/)
+    # the slowest inputs (a 16384x16384 run-length BMP of a few bytes: a 1 GiB calloc and its
+    # release) take about half a second; 25 s leaves room for a loaded CI machine and still
+    # catches a hang. 2 GiB is twice the largest image the decoders allow.
+    -timeout=25 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${WORK}/artifacts/)
 if(DICT)
   list(APPEND args -dict=${DICT})
 endif()
