@@ -218,6 +218,10 @@ def main():
     put("options", "showcase", args("--showcase", "steps", "--background=0.1,0.2,0.3,1", "--list"))
     put("options", "help", args("--help"))
     put("options", "double_dash", args("--shading=hidden-line", "--", "-model-with-dash.obj"))
+    # regressions (found by options_fuzzer): values finite as doubles but not as floats were
+    # accepted and became infinite light coordinates or an infinite azimuth
+    put("options", "regression_light_beyond_float_range", args("--light", "1,3e39,0", "m.obj"))
+    put("options", "regression_view_beyond_float_range", args("--view=-1e39,0", "m.obj"))
 
     # gl_calls: any bytes are a call sequence (fuzz_gl.c)
     for n in (64, 512, 2048):

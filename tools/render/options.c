@@ -2,6 +2,7 @@
 #include "options.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,7 +64,8 @@ static int parse_floats(const char *s, float *v, int n_min, int n_max)
         char *end;
         errno = 0;
         double d = strtod(s, &end);
-        if (end == s || errno || !isfinite(d) || n == n_max)
+        /* finite as a float too: 1e39 is a finite double, but the float would be infinite */
+        if (end == s || errno || !(fabs(d) <= FLT_MAX) || n == n_max)
             return -1;
         v[n++] = (float)d;
         if (*end == '\0')
