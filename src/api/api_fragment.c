@@ -92,11 +92,13 @@ static void fog(sgl_context *ctx, GLenum pname, const GLfloat *p, bool vector)
     ctx->dirty |= SGL_DIRTY_RASTER;
 }
 
-/* The enum-valued parameters passed through float: exact for every enum (< 2^24). A value
- * that is no integer cannot name an enum; it maps to 0, which none of them is. */
+/* The enum-valued parameters passed through float: exact for every enum (0 .. 2^24). A value
+ * that is no integer or outside 0 .. 2^24 cannot name an enum; it maps to 0, which none of
+ * them is. The range is tested first: casting a float beyond GLint's range (or NaN) to GLint,
+ * or a negative one to GLenum as fog() does, is undefined. */
 static GLfloat enum_param(GLfloat f)
 {
-    return f == (GLfloat)(GLint)f ? f : 0.0f;
+    return f >= 0.0f && f < 16777216.0f && f == (GLfloat)(GLint)f ? f : 0.0f;
 }
 
 void GLAPIENTRY glFogf(GLenum pname, GLfloat param)
@@ -113,8 +115,8 @@ void GLAPIENTRY glFogi(GLenum pname, GLint param)
     PRELUDE(ctx);
     SGL_SAVE(ctx, Fogi, pname, param);
     GLfloat f = (GLfloat)param;
-    if ((pname == GL_FOG_MODE || pname == GL_FOG_COORDINATE_SOURCE) && (GLint)f != param)
-        f = 0.0f; /* not representable: no enum */
+    if (pname == GL_FOG_MODE || pname == GL_FOG_COORDINATE_SOURCE)
+        f = enum_param(f); /* beyond 2^24 (INT_MAX becomes 2^31): no enum */
     fog(ctx, pname, &f, false);
 }
 
@@ -144,9 +146,8 @@ void GLAPIENTRY glFogiv(GLenum pname, const GLint *params)
             f[c] = int_to_norm(params[c]);
     } else if (params && fog_count(pname) == 1) {
         f[0] = (GLfloat)params[0];
-        if ((pname == GL_FOG_MODE || pname == GL_FOG_COORDINATE_SOURCE) &&
-            (GLint)f[0] != params[0])
-            f[0] = 0.0f; /* not representable: no enum */
+        if (pname == GL_FOG_MODE || pname == GL_FOG_COORDINATE_SOURCE)
+            f[0] = enum_param(f[0]); /* beyond 2^24: no enum */
     }
     SGL_SAVE(ctx, Fogfv, pname, f);
     if (!params)

@@ -94,17 +94,15 @@ static bool parse_geometry(const char *s, int *w, int *h, int *x, int *y, bool *
         *has_size = true;
         s = end;
     }
-    /* An offset may carry a sign of its own ("--5"); bounded both ways, so that counting it
-     * from the screen's far edge (sw - iw - x) cannot overflow an int. */
     if (*s == '+' || *s == '-') {
         *xneg = *s == '-';
         long lx = strtol(s + 1, &end, 10);
-        if (end == s + 1 || (*end != '+' && *end != '-') || lx < -100000 || lx > 100000)
+        if (end == s + 1 || (*end != '+' && *end != '-') || lx > 100000)
             return false;
         s = end;
         *yneg = *s == '-';
         long ly = strtol(s + 1, &end, 10);
-        if (end == s + 1 || ly < -100000 || ly > 100000)
+        if (end == s + 1 || ly > 100000)
             return false;
         *x = (int)lx;
         *y = (int)ly;

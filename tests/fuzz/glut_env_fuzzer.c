@@ -78,7 +78,7 @@ static void check_argv(char **before, int argc_before, char **argv, int argc)
 /* A pattern the backend accepted takes one int (or none) and %% escapes: snprintf with it, as
  * frame_name does for every frame, must stay defined (UBSan and ASan watch the varargs). Runs of
  * digits are cut to one first: they change only field widths, and a width of 10^9, which the
- * backend accepts (README.md, findings), costs snprintf seconds, and one past INT_MAX makes it
+ * backend accepted (README.md, finding 4), costs snprintf seconds, and one past INT_MAX makes it
  * fail with EOVERFLOW, which frame_name reports. */
 static void check_pattern(const char *pattern)
 {

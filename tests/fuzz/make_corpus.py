@@ -202,10 +202,12 @@ def main():
     put("glut_env", "rejected_click", env("f.png", "2", "click:1"))
     put("glut_env", "rejected_display_without_name", env("f.png", "", "", "-display"))
     put("glut_env", "malformed_geometry", env("f.png", "", "", "-geometry", "12x"))
-    # regression (found by glut_env_fuzzer): a signed offset of INT_MIN counted from the right
-    # edge overflowed int in glutInit (UBSan: signed integer overflow in glut_init.c)
+    # regressions (found by glut_env_fuzzer; both fixed on the output-files branch, 13ccffb): a
+    # signed offset of INT_MIN counted from the right edge overflowed int in glutInit (UBSan),
+    # and a field width of 10^9 made every frame's name a gigabyte long
     put("glut_env", "regression_geometry_offset_int_min",
         env("f.png", "", "", "-geometry", "--2147483648--2147483648"))
+    put("glut_env", "regression_pattern_width_1e9", env("f%999999999d.png", "1"))
 
     # options: softgl-render's argv[1..], NUL-separated
     def args(*a):
@@ -222,6 +224,9 @@ def main():
     # accepted and became infinite light coordinates or an infinite azimuth
     put("options", "regression_light_beyond_float_range", args("--light", "1,3e39,0", "m.obj"))
     put("options", "regression_view_beyond_float_range", args("--view=-1e39,0", "m.obj"))
+    # regression (found by options_fuzzer; fixed on the output-files branch, 13ccffb): sscanf's
+    # %2x took a sign, so #-b8800 gave a red of 16843009
+    put("options", "regression_background_hex_sign", args("--background", "#-b8800"))
 
     # gl_calls: any bytes are a call sequence (fuzz_gl.c)
     for n in (64, 512, 2048):

@@ -17,8 +17,8 @@
  * absolute names, no ".."), so no input reads the rest of the file system.
  * With SGL_FUZZ_GL_ERRORS=1 a property besides "no crash" is checked: drawing makes no GL
  * error (invalid values converted from file data). It is off by default while a known finding
- * stands (README.md: coordinates beyond about 1e19 give an infinite bounding radius, and the
- * orbit camera's glFrustum fails); crashes/model/ holds its reproducer. */
+ * stands (README.md, finding 6: coordinates beyond about 1e19 give an infinite bounding
+ * radius, and the orbit camera's glFrustum fails); crashes/model/ holds its reproducer. */
 #define _POSIX_C_SOURCE 200809L
 
 #include "fuzz_target.h"
