@@ -455,27 +455,6 @@ static int load_model(struct model *m, const char *path)
     return 0;
 }
 
-/* tests/fuzz builds scenes from fuzzer bytes to reach the code after the import (texture
- * paths, camera, lights, bounds, drawing) without fuzzing assimp's importers; the checks are
- * load_model's own after a successful import. */
-struct model *model_from_scene(const char *prog, const char *path, const struct aiScene *scene)
-{
-    struct model *m = calloc(1, sizeof *m);
-    if (!m)
-        return NULL;
-    m->prog = prog;
-    m->path = path;
-    m->scene = scene;
-    m->scene_borrowed = 1;
-    if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode ||
-        scene->mNumMeshes == 0 || build_indices(m)) {
-        model_free(m);
-        return NULL;
-    }
-    compute_bounds(m);
-    return m;
-}
-
 struct model *model_load(const char *prog, const char *path)
 {
     struct model *m = calloc(1, sizeof *m);
@@ -507,6 +486,27 @@ void model_free(struct model *m)
     if (m->scene && !m->scene_borrowed)
         aiReleaseImport(m->scene);
     free(m);
+}
+
+/* tests/fuzz builds scenes from fuzzer bytes to reach the code after the import (texture
+ * paths, camera, lights, bounds, drawing) without fuzzing assimp's importers; the checks are
+ * load_model's own after a successful import. */
+struct model *model_from_scene(const char *prog, const char *path, const struct aiScene *scene)
+{
+    struct model *m = calloc(1, sizeof *m);
+    if (!m)
+        return NULL;
+    m->prog = prog;
+    m->path = path;
+    m->scene = scene;
+    m->scene_borrowed = 1;
+    if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode ||
+        scene->mNumMeshes == 0 || build_indices(m)) {
+        model_free(m);
+        return NULL;
+    }
+    compute_bounds(m);
+    return m;
 }
 
 /* ---- scene graph ---- */
