@@ -23,6 +23,12 @@ static void fog(void)
     CHECK_GETI(GL_FOG_MODE, GL_EXP2);
     CHECK_ERR(GL_INVALID_ENUM, glFogi(GL_FOG_MODE, GL_ADD));
     CHECK_ERR(GL_INVALID_ENUM, glFogi(GL_FOG_MODE, 0));
+    /* No integer, negative or beyond GLint: no enum (tests/fuzz found softgl casting these) */
+    CHECK_ERR(GL_INVALID_ENUM, glFogf(GL_FOG_MODE, 3.40282347e+38f));
+    CHECK_ERR(GL_INVALID_ENUM, glFogf(GL_FOG_MODE, -1.0f));
+    CHECK_ERR(GL_INVALID_ENUM, glFogi(GL_FOG_MODE, 0x7fffffff));
+    static const GLfloat huge_mode[1] = {-3.40282347e+38f};
+    CHECK_ERR(GL_INVALID_ENUM, glFogfv(GL_FOG_MODE, huge_mode));
     CHECK_GETI(GL_FOG_MODE, GL_EXP2);
     CHECK_ERR(GL_NO_ERROR, glFogf(GL_FOG_DENSITY, 0.25f));
     CHECK_ERR(GL_INVALID_VALUE, glFogf(GL_FOG_DENSITY, -1.0f));
