@@ -2,8 +2,9 @@
  * call generator gl_calls uses (fuzz_gl.c), so every input is a GL call sequence. A failed check
  * aborts, which libFuzzer records as a crash with the input that caused it.
  *
- * Build: configure with clang (CC=clang); the target sgl_fuzz_gl_calls_fuzzer exists when the
- * compiler accepts -fsanitize=fuzzer. Run: sgl_fuzz_gl_calls_fuzzer -max_total_time=180 DIR
+ * Build: ./build.sh fuzz (clang, SOFTGL_FUZZ=ON) makes build-fuzz/tests/fuzz/
+ * sgl_fuzz_gl_calls_fuzzer; every build also has sgl_fuzz_gl_calls_replay (replay.c), which
+ * runs corpus/gl_calls/. Run: sgl_fuzz_gl_calls_fuzzer -max_total_time=180 DIR
  * Replay one input with its calls printed: SGL_FUZZ_TRACE=1 sgl_fuzz_gl_calls_fuzzer FILE */
 #include "fuzz_gl.h"
 
