@@ -199,7 +199,11 @@ void FGAPIENTRY glutInit(int *pargc, char **argv)
 #endif
     sgl_glut.initialized = true;
     sgl_glut.backend->init(sgl_glut.display_name);
-    atexit(cleanup_at_exit);
+    /* once per process: a program may glutExit and glutInit again (the fuzzer does, millions
+     * of times), and each registration would stay until exit */
+    static bool cleanup_registered;
+    if (!cleanup_registered)
+        cleanup_registered = atexit(cleanup_at_exit) == 0;
 
     if (geometry) {
         int w = 0, h = 0, x = 0, y = 0;

@@ -13,6 +13,8 @@
  * Leaks: exit would release what the rejected call still held; the jump cannot, so the fatal
  * path's only local allocation (parse_keys' copy of SOFTGL_GLUT_KEYS) is waived below, and
  * what the GLUT state still holds is freed as exit's clean-up would. */
+#define _XOPEN_SOURCE 700 /* putenv */
+
 #include "fuzz_target.h"
 
 #include "glut_internal.h"
@@ -115,6 +117,35 @@ static void check_init_values(void)
     glutGet(GLUT_INIT_WINDOW_Y);
 }
 
+/* Sets (value non-NULL) or unsets variable k. Through putenv with buffers kept here and reused:
+ * glibc's setenv keeps every distinct value it was ever given, which over millions of inputs
+ * fills memory. */
+static void set_env(int k, const char *value)
+{
+    static const char *const names[3] = {"SOFTGL_GLUT_OUTPUT", "SOFTGL_GLUT_FRAMES",
+                                         "SOFTGL_GLUT_KEYS"};
+    static char *buf[3];
+    static size_t cap[3];
+    if (!value) {
+        unsetenv(names[k]);
+        return;
+    }
+    size_t n = strlen(names[k]) + strlen(value) + 2;
+    if (n > cap[k]) {
+        char *grown = malloc(n);
+        if (!grown)
+            abort();
+        snprintf(grown, n, "%s=%s", names[k], value);
+        putenv(grown); /* the environment points at the new buffer before the old one goes */
+        free(buf[k]);
+        buf[k] = grown;
+        cap[k] = n;
+        return;
+    }
+    snprintf(buf[k], cap[k], "%s=%s", names[k], value);
+    putenv(buf[k]);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char *buf = malloc(size + 1);
@@ -136,15 +167,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memcpy(before, argv, sizeof argv);
 
     const char *output = field[0] && field[0][0] ? field[0] : "frame%03d.png";
-    setenv("SOFTGL_GLUT_OUTPUT", output, 1);
-    if (field[1])
-        setenv("SOFTGL_GLUT_FRAMES", field[1], 1);
-    else
-        unsetenv("SOFTGL_GLUT_FRAMES");
-    if (field[2])
-        setenv("SOFTGL_GLUT_KEYS", field[2], 1);
-    else
-        unsetenv("SOFTGL_GLUT_KEYS");
+    set_env(0, output);
+    set_env(1, field[1]);
+    set_env(2, field[2]);
 
     int argc_io = argc;
     if (setjmp(rejected) == 0) {
