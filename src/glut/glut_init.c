@@ -18,6 +18,8 @@ sgl_glut_state sgl_glut = {
     .key_repeat = GLUT_KEY_REPEAT_DEFAULT,
 };
 
+void (*sgl_glut_fatal_hook)(void);
+
 static const char *prog(void)
 {
     return sgl_glut.program_name ? sgl_glut.program_name : "program";
@@ -31,6 +33,8 @@ void sgl_glut_fatal(const char *fmt, ...)
     vfprintf(stderr, fmt, ap);
     va_end(ap);
     fputc('\n', stderr);
+    if (sgl_glut_fatal_hook)
+        sgl_glut_fatal_hook();
     exit(1);
 }
 
@@ -201,7 +205,11 @@ void FGAPIENTRY glutInit(int *pargc, char **argv)
 #endif
     sgl_glut.initialized = true;
     sgl_glut.backend->init(sgl_glut.display_name);
-    atexit(cleanup_at_exit);
+    /* once per process: a program may glutExit and glutInit again (the fuzzer does, millions
+     * of times), and each registration would stay until exit */
+    static bool cleanup_registered;
+    if (!cleanup_registered)
+        cleanup_registered = atexit(cleanup_at_exit) == 0;
 
     if (geometry) {
         int w = 0, h = 0, x = 0, y = 0;
