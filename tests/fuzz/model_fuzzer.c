@@ -15,10 +15,10 @@
  * Texture files are read from a private temporary directory (made at start, removed at exit)
  * holding small PNG, BMP and TGA files and a broken one; fuzzed names are kept inside it (no
  * absolute names, no ".."), so no input reads the rest of the file system.
- * With SGL_FUZZ_GL_ERRORS=1 a property besides "no crash" is checked: drawing makes no GL
- * error (invalid values converted from file data). It is off by default while a known finding
- * stands (README.md, finding 6: coordinates beyond about 1e19 give an infinite bounding
- * radius, and the orbit camera's glFrustum fails); crashes/model/ holds its reproducer. */
+ * A property besides "no crash" is checked: drawing makes no GL error (invalid values converted
+ * from file data), since finding 6 of README.md is fixed (coordinates beyond about 1e19 gave an
+ * infinite bounding radius and a failing glFrustum; such models are now refused).
+ * SGL_FUZZ_GL_ERRORS=0 turns the check off. */
 #define _POSIX_C_SOURCE 200809L
 
 #include "fuzz_target.h"
@@ -487,9 +487,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     int w = 1 + (int)sgl_fuzz_below(&b, MAX_SIZE), h = 1 + (int)sgl_fuzz_below(&b, MAX_SIZE);
 
     struct model *m = model_from_scene("model_fuzzer", path, s);
-    if (!m) { /* only a scene without meshes is refused, and there always is one */
-        fprintf(sgl_fuzz_stderr(), "model_fuzzer: model_from_scene refused the scene\n");
-        abort();
+    if (!m) { /* there always is a mesh: refused as too large to frame (model.c), with a message */
+        free_all();
+        return 0;
     }
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     unsigned char *pixels = malloc((size_t)MAX_SIZE * MAX_SIZE * 4);
@@ -536,7 +536,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     }
     atexit(remove_dir);
     const char *gl_errors = getenv("SGL_FUZZ_GL_ERRORS");
-    check_gl_errors = gl_errors && strcmp(gl_errors, "1") == 0;
+    check_gl_errors = !(gl_errors && strcmp(gl_errors, "0") == 0);
     make_textures();
     sgl_fuzz_quiet();
     return 0;

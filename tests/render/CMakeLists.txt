@@ -11,7 +11,7 @@ endif()
 set(ASSIMP_MODELS_DIR /usr/share/assimp/models CACHE PATH "assimp-testmodels' model directory")
 set(cases spider_obj wuson_ply box_gltf box_glb_embedded spider_stl cameras_gltf camera_collada missing_file
     empty_obj malformed_obj not_a_model bad_texture missing_texture
-    ply_header_hang ply_binary_crash ply_triangulate_abort)
+    ply_header_hang ply_binary_crash ply_triangulate_abort huge_coordinates too_large_to_frame)
 # assimp's OutOfMemory.off makes it reserve ~16 GB, which softgl-render turns into bad_alloc with
 # an address-space limit. Under AddressSanitizer there is no such limit (the shadow memory needs
 # terabytes) and ASan aborts on a failed operator new even with allocator_may_return_null, so

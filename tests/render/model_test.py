@@ -50,7 +50,14 @@ CASES = {
     "ply_triangulate_abort": ("@plyabort", "fail",
                               r"cannot import: assimp crashed \(signal 6\) after: ai_assert "
                               r"failure in .*TriangulateProcess"),
+    "huge_coordinates": ("@huge17", "ok"),
+    "too_large_to_frame": ("@huge20", "fail", r"vertex coordinates too large to frame"),
 }
+
+# "@hugeNN" is a tetrahedron whose coordinates are 10^NN: at 10^17 it must render; at 10^20 GL's
+# float arithmetic overflows (squared eye-space distances; neither softgl nor Mesa draws it, and
+# the bounding radius itself overflowed to infinity), so it must be refused with a message
+# instead of an empty image with exit status 0.
 
 # The import timeout the "@ply..." cases run with (SOFTGL_IMPORT_TIMEOUT; the default, 60 s,
 # would make the hang case slow), and the time each "fail" case must finish in.
@@ -142,6 +149,12 @@ def main():
                 with open(os.path.join(tmp, "SpiderTex.jpg"), "wb") as f:
                     f.write(head)
             model = os.path.join(tmp, "spider.obj")
+        elif rel.startswith("@huge"):
+            model = os.path.join(tmp, "huge.obj")
+            e = rel[len("@huge"):]
+            with open(model, "w") as f:
+                f.write(f"v -1e{e} -1e{e} -1e{e}\nv 1e{e} -1e{e} 1e{e}\nv 0 1e{e} 0\n"
+                        f"v 1e{e} 1e{e} -1e{e}\nf 1 2 3\nf 1 3 4\nf 2 4 3\nf 1 4 2\n")
         elif rel.startswith("@ply"):
             model = os.path.join(tmp, rel[1:] + ".ply")
             damaged_ply(models, rel, model)

@@ -188,7 +188,7 @@ static void mul(const GLfloat a[16], const GLfloat b[16], GLfloat out[16])
  * nodes counts twice), leaving out non-finite coordinates (broken files). With r2 NULL it grows
  * the box lo..hi, else it raises *r2 to the largest squared distance from centre c. */
 static void bounds_node(const struct aiScene *s, const struct aiNode *node, const GLfloat parent[16],
-                        float lo[3], float hi[3], const float c[3], float *r2)
+                        float lo[3], float hi[3], const float c[3], double *r2)
 {
     GLfloat local[16], world[16];
     to_gl(&node->mTransformation, local);
@@ -202,9 +202,9 @@ static void bounds_node(const struct aiScene *s, const struct aiNode *node, cons
             xform(world, p, 1, q);
             if (!isfinite(q[0]) || !isfinite(q[1]) || !isfinite(q[2]))
                 continue;
-            if (r2) {
-                float d[3] = {q[0] - c[0], q[1] - c[1], q[2] - c[2]};
-                *r2 = fmaxf(*r2, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            if (r2) { /* in double: a float square overflows beyond 1.8e19 (sqrt(FLT_MAX)) */
+                double d[3] = {(double)q[0] - c[0], (double)q[1] - c[1], (double)q[2] - c[2]};
+                *r2 = fmax(*r2, d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
                 continue;
             }
             for (int k = 0; k < 3; k++) {
@@ -217,9 +217,18 @@ static void bounds_node(const struct aiScene *s, const struct aiNode *node, cons
         bounds_node(s, node->mChildren[i], world, lo, hi, c, r2);
 }
 
+/* The largest bounding radius a model may have. GL 1.x computes in float, and eye-space
+ * distances get squared (normalizing light vectors, attenuation, the projection's far * near):
+ * beyond sqrt(FLT_MAX) = 1.8e19 those overflow and neither softgl nor Mesa draws anything (a
+ * tetrahedron of radius 1.7e19 comes out blank on both). The camera stands a few radii away, so
+ * 1e18 keeps its distances' squares near 1e37, inside float; a model beyond it is refused with a
+ * message rather than drawn as an empty image. */
+#define MODEL_MAX_RADIUS 1e18
+
 /* The bounding sphere: centred on the box, through the farthest vertex. Not the smallest
- * sphere, but at most sqrt(3) times it and usually close, which framing only shows as margin. */
-static void compute_bounds(struct model *m)
+ * sphere, but at most sqrt(3) times it and usually close, which framing only shows as margin.
+ * Returns nonzero, having said so, when the model is too large to frame (MODEL_MAX_RADIUS). */
+static int compute_bounds(struct model *m)
 {
     float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     bounds_node(m->scene, m->scene->mRootNode, identity, lo, hi, NULL, NULL);
@@ -227,16 +236,23 @@ static void compute_bounds(struct model *m)
         for (int k = 0; k < 3; k++)
             m->lo[k] = -1, m->hi[k] = 1, m->center[k] = 0;
         m->radius = 1;
-        return;
+        return 0;
     }
     memcpy(m->lo, lo, sizeof lo);
     memcpy(m->hi, hi, sizeof hi);
     for (int k = 0; k < 3; k++)
         m->center[k] = 0.5f * (lo[k] + hi[k]);
-    float r2 = 0;
+    double r2 = 0;
     bounds_node(m->scene, m->scene->mRootNode, identity, lo, hi, m->center, &r2);
+    const double r = sqrt(r2);
+    if (!(r <= MODEL_MAX_RADIUS)) {
+        fprintf(stderr, "%s: %s: vertex coordinates too large to frame (bounding radius %.3g, "
+                "at most %g)\n", m->prog, m->path, r, MODEL_MAX_RADIUS);
+        return 1;
+    }
     /* A single point gets a unit radius so the view is defined. */
-    m->radius = r2 > 0 ? sqrtf(r2) : 1;
+    m->radius = r > 0 ? (float)r : 1;
+    return 0;
 }
 
 /* Where a texture file names its image: relative to the model's directory unless absolute;
@@ -475,8 +491,7 @@ static int load_model(struct model *m, const char *path)
         fprintf(stderr, "%s: %s: out of memory\n", m->prog, path);
         return 1;
     }
-    compute_bounds(m);
-    return 0;
+    return compute_bounds(m);
 }
 
 /* ---- the import, tried first in a child process ----
@@ -719,7 +734,10 @@ struct model *model_from_scene(const char *prog, const char *path, const struct 
         model_free(m);
         return NULL;
     }
-    compute_bounds(m);
+    if (compute_bounds(m)) {
+        model_free(m);
+        return NULL;
+    }
     return m;
 }
 

@@ -48,7 +48,8 @@ struct model *model_load(const char *prog, const char *path);
 int model_load_textures(struct model *m);
 void model_free(struct model *m);
 /* For tests/fuzz: a model of a scene the caller built in memory and keeps (model_free leaves
- * it alone), checked as model_load checks an imported one; NULL if it has no meshes. */
+ * it alone), checked as model_load checks an imported one; NULL if it has no meshes or is too
+ * large to frame (a message said so). */
 struct aiScene;
 struct model *model_from_scene(const char *prog, const char *path, const struct aiScene *scene);
 
