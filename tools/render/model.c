@@ -812,6 +812,16 @@ static void perspective(double fovy, double aspect, double znear, double zfar)
     glFrustum(-t * aspect, t * aspect, -t, t, znear, zfar);
 }
 
+/* The largest clip-plane distance or orthographic width taken from a file's camera: as
+ * MODEL_MAX_RADIUS, where GL's float products of distances still stay finite. */
+#define CAMERA_MAX_EXTENT MODEL_MAX_RADIUS
+
+/* A camera's distance v is usable: finite, above `above` and at most CAMERA_MAX_EXTENT. */
+static int plane_ok(double v, double above)
+{
+    return isfinite(v) && v > above && v <= CAMERA_MAX_EXTENT;
+}
+
 /* The file's first camera, when there is one and the view asks for it. Loads the projection
  * and returns the world-to-eye matrix in view; returns 0 if the file has no usable camera. */
 static int file_camera(const struct model *m, const struct model_view *v, int w, int h,
@@ -851,13 +861,16 @@ static int file_camera(const struct model *m, const struct model_view *v, int w,
         fovy = 2 * atan(tan(hfov / 2) / (c->mAspect > 0 ? c->mAspect : aspect)) * 180 / PI;
     if (!(fovy >= 1 && fovy <= 170)) /* a degenerate or absurd camera: a normal lens */
         fovy = 40;
-    double znear = c->mClipPlaneNear > 0 ? c->mClipPlaneNear : m->radius * 0.01;
-    double zfar = c->mClipPlaneFar > znear ? c->mClipPlaneFar : znear + 100 * m->radius;
+    /* The file's clip planes and orthographic width when they are usable numbers: positive,
+     * finite and within CAMERA_MAX_EXTENT (a broken file's infinite plane would make glFrustum
+     * fail and leave the frame without a projection); otherwise the model's own scale. */
+    double znear = plane_ok(c->mClipPlaneNear, 0) ? c->mClipPlaneNear : m->radius * 0.01;
+    double zfar = plane_ok(c->mClipPlaneFar, znear) ? c->mClipPlaneFar : znear + 100 * m->radius;
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
     /* An orthographic camera in the file (assimp: mOrthographicWidth, the half width) stays
      * orthographic; an orthographic view of a perspective camera frames the bounding sphere. */
-    if (c->mOrthographicWidth > 0) {
+    if (plane_ok(c->mOrthographicWidth, 0)) {
         double hw = c->mOrthographicWidth;
         glOrtho(-hw, hw, -hw / aspect, hw / aspect, znear, zfar);
     } else if (v->projection == RENDER_ORTHO) {
@@ -1251,18 +1264,30 @@ static int shadow_pass(struct model *m, const struct frame *fr, int w, int h,
     glLoadIdentity();
     /* The map covers the bounding sphere with a 5% margin, so its edge texels stay empty (far):
      * floor points outside it, clamped to the edge, are lit. */
-    if (lp[3] == 0) { /* directional: an orthographic box around the bounding sphere */
+    /* A positional light farther away than GL's float arithmetic takes (beyond
+     * CAMERA_MAX_EXTENT, or not at a finite point: a broken file's w near 0) casts its shadow
+     * as a light in its direction at infinity would. */
+    int directional = lp[3] == 0;
+    float to[3] = {0, 0, 0}, dist = 0;
+    if (!directional) {
+        if (lp[3] != 1)
+            for (int k = 0; k < 3; k++)
+                lw[k] /= lp[3];
+        for (int k = 0; k < 3; k++)
+            to[k] = m->center[k] - lw[k];
+        dist = sqrtf(to[0] * to[0] + to[1] * to[1] + to[2] * to[2]);
+        if (!(dist <= CAMERA_MAX_EXTENT)) {
+            directional = 1;
+            xform(inv, l3, 0.0f, lw);
+        }
+    }
+    if (directional) { /* an orthographic box around the bounding sphere */
         normalize3(lw);
         for (int k = 0; k < 3; k++)
             eye[k] = m->center[k] + lw[k] * reach, dir[k] = -lw[k];
         glOrtho(-1.05 * r, 1.05 * r, -1.05 * r, 1.05 * r, 0, 2 * reach);
     } else { /* positional: a frustum from the light through the bounding sphere; a light
               * inside the sphere gets a wide 150-degree frustum, the most that stays usable */
-        if (lp[3] != 1)
-            for (int k = 0; k < 3; k++)
-                lw[k] /= lp[3];
-        float to[3] = {m->center[0] - lw[0], m->center[1] - lw[1], m->center[2] - lw[2]};
-        float dist = sqrtf(to[0] * to[0] + to[1] * to[1] + to[2] * to[2]);
         memcpy(eye, lw, sizeof eye);
         memcpy(dir, to, sizeof dir);
         double fov = dist > 1.05f * r ? 2 * asin(1.05 * r / dist) * 180 / PI : 150;
