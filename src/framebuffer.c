@@ -219,8 +219,9 @@ static void clear_color(sgl_context *ctx, const int r[4])
         }
         if (full) {
             /* Unmasked: the first row is the pixel doubled until it fills the row, every other
-             * row a copy of it (memory speed for any pixel size). */
-            if (first) {
+             * row a copy of it (memory speed for any pixel size). An OSMESA_ROW_LENGTH below the
+             * width makes rows overlap in memory: then each row is filled on its own. */
+            if (first && stride >= row_bytes) {
                 memcpy(row, first, row_bytes);
                 continue;
             }
