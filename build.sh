@@ -6,7 +6,8 @@
 #   ./build.sh test    build and run every test (ctest); needs Mesa's OSMesa as the reference
 #   ./build.sh asan    the same tests in a separate AddressSanitizer+UBSan build (build-asan/)
 #   ./build.sh fuzz    the libFuzzer targets of tests/fuzz, built with clang in build-fuzz/ and run
-#                      for FUZZ_SECONDS (default 30) each on their corpus; `test` ends with it
+#                      for FUZZ_SECONDS (default 30) each on their corpus from the libFuzzer seed
+#                      FUZZ_SEED (default 1; 0 random); `test` ends with it
 # BUILD_DIR overrides the build directory (default: build), BUILD_TYPE the CMake build type
 # (default Release; RelWithDebInfo for asan).
 set -euo pipefail
@@ -69,7 +70,7 @@ fuzz() {
     local dir=${FUZZ_BUILD_DIR:-build-fuzz}
     CC=clang cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOFTGL_TESTS=OFF \
         -DSOFTGL_BENCH=OFF -DSOFTGL_SANITIZE=OFF -DSOFTGL_FUZZ=ON \
-        -DSOFTGL_FUZZ_SECONDS="${FUZZ_SECONDS:-30}" >/dev/null
+        -DSOFTGL_FUZZ_SECONDS="${FUZZ_SECONDS:-30}" -DSOFTGL_FUZZ_SEED="${FUZZ_SEED:-1}" >/dev/null
     cmake --build "$dir" -j "$jobs" --target sgl_fuzzers
     ctest --test-dir "$dir" -L fuzz --output-on-failure --no-tests=error -j "$jobs"
 }

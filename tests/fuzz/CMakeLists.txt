@@ -88,6 +88,11 @@ if(NOT SGL_HAVE_LIBFUZZER)
                       "libclang-rt-14-dev)")
 endif()
 set(SOFTGL_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz.libfuzzer.* test fuzzes")
+# A fixed seed makes a run reproducible: the same build explores the same inputs in the same
+# order, so a CI run covers what a local run of the same length covered (and a slower machine a
+# prefix of it), and a finding can be rerun. 0 asks libFuzzer for a random seed, for runs that
+# should explore anew (FUZZ_SEED=0 ./build.sh fuzz).
+set(SOFTGL_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the fuzz.libfuzzer.* tests (0: random)")
 # Longest input per target: enough for the structure each reads, short enough to run fast.
 set(fuzz_gl_calls_max_len 4096)
 set(fuzz_image_max_len 8192)
@@ -107,7 +112,8 @@ foreach(t ${fuzz_targets})
   add_test(NAME fuzz.libfuzzer.${t}
            COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:sgl_fuzz_${t}_fuzzer>
                    -DCORPUS=${FUZZ_CORPUS}/${t} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/run/${t}
-                   -DSECONDS=${SOFTGL_FUZZ_SECONDS} -DMAX_LEN=${fuzz_${t}_max_len}
+                   -DSECONDS=${SOFTGL_FUZZ_SECONDS} -DSEED=${SOFTGL_FUZZ_SEED}
+                   -DMAX_LEN=${fuzz_${t}_max_len}
                    -DDICT=${dict} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
   math(EXPR limit "${SOFTGL_FUZZ_SECONDS} + 120")
   set_tests_properties(fuzz.libfuzzer.${t} PROPERTIES LABELS fuzz TIMEOUT ${limit})

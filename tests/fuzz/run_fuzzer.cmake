@@ -1,5 +1,6 @@
 # run_fuzzer.cmake - one bounded libFuzzer run (the fuzz.libfuzzer.* tests), as
-#   cmake -DFUZZER=prog -DCORPUS=dir -DWORK=dir -DSECONDS=n -DMAX_LEN=n [-DDICT=file] -P this
+#   cmake -DFUZZER=prog -DCORPUS=dir -DWORK=dir -DSECONDS=n -DMAX_LEN=n [-DDICT=file] [-DSEED=n]
+#         -P this
 # The repository's corpus is read only; what the run finds new goes to WORK/corpus, and a
 # crashing, leaking, hanging or memory-hungry input to WORK/artifacts, whose name the failure
 # prints: add it to the corpus as a regression once fixed.
@@ -20,6 +21,9 @@ set(args -max_total_time=${SECONDS} -max_len=${MAX_LEN}
     -timeout=25 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=${WORK}/artifacts/)
 if(DICT)
   list(APPEND args -dict=${DICT})
+endif()
+if(DEFINED SEED)
+  list(APPEND args -seed=${SEED})
 endif()
 # TMPDIR: a target's scratch files (model_fuzzer's texture directory) stay in WORK even when a
 # crash leaves them behind
