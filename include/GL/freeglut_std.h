@@ -306,6 +306,25 @@ FGAPI int FGAPIENTRY glutDeviceGet(GLenum query);
 FGAPI int FGAPIENTRY glutGetModifiers(void);
 FGAPI int FGAPIENTRY glutLayerGet(GLenum query);
 
+/* Colour maps, overlays and game mode: accepted so programs link; softgl-glut windows are RGBA
+ * without overlays and the display mode is never changed (glutGetColor returns -1,
+ * glutEnterGameMode returns 0; see src/glut/glut_layer.c) */
+FGAPI void FGAPIENTRY glutSetColor(int color, GLfloat red, GLfloat green, GLfloat blue);
+FGAPI GLfloat FGAPIENTRY glutGetColor(int color, int component);
+FGAPI void FGAPIENTRY glutCopyColormap(int window);
+FGAPI void FGAPIENTRY glutEstablishOverlay(void);
+FGAPI void FGAPIENTRY glutRemoveOverlay(void);
+FGAPI void FGAPIENTRY glutUseLayer(GLenum layer);
+FGAPI void FGAPIENTRY glutPostOverlayRedisplay(void);
+FGAPI void FGAPIENTRY glutPostWindowOverlayRedisplay(int window);
+FGAPI void FGAPIENTRY glutShowOverlay(void);
+FGAPI void FGAPIENTRY glutHideOverlay(void);
+FGAPI void FGAPIENTRY glutOverlayDisplayFunc(void (*callback)(void));
+FGAPI void FGAPIENTRY glutGameModeString(const char *string);
+FGAPI int FGAPIENTRY glutEnterGameMode(void);
+FGAPI void FGAPIENTRY glutLeaveGameMode(void);
+FGAPI int FGAPIENTRY glutGameModeGet(GLenum query);
+
 /* Fonts (bitmap fonts: 8x13 and 9x15; the other bitmap handles draw with the nearest of
  * these; stroke fonts are not provided) */
 FGAPI void FGAPIENTRY glutBitmapCharacter(void *font, int character);

@@ -16,6 +16,7 @@ set(SOFTGL_GLUT_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/glut_font_data.c
   ${CMAKE_CURRENT_SOURCE_DIR}/glut_headless.c
   ${CMAKE_CURRENT_SOURCE_DIR}/glut_init.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/glut_layer.c
   ${CMAKE_CURRENT_SOURCE_DIR}/glut_main.c
   ${CMAKE_CURRENT_SOURCE_DIR}/glut_menu.c
   ${CMAKE_CURRENT_SOURCE_DIR}/glut_output.c

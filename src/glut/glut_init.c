@@ -469,15 +469,6 @@ int FGAPIENTRY glutDeviceGet(GLenum what)
     }
 }
 
-int FGAPIENTRY glutLayerGet(GLenum what)
-{
-    switch (what) {
-    case GLUT_TRANSPARENT_INDEX: return -1;
-    case GLUT_NORMAL_DAMAGED: return sgl_glut.current ? sgl_glut.current->need_redisplay : 0;
-    default: return 0; /* no overlays */
-    }
-}
-
 int FGAPIENTRY glutGetModifiers(void)
 {
     if (!sgl_glut.in_input_callback) {
