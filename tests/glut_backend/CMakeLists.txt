@@ -8,7 +8,7 @@ if(NOT TARGET softgl_glut)
 endif()
 find_package(PNG REQUIRED)
 
-foreach(p glut_demo glut_args glut_bad glut_fonts glut_state glut_modes)
+foreach(p glut_demo glut_args glut_bad glut_fonts glut_state glut_modes glut_layers)
   add_executable(${p} ${p}.c)
   target_link_libraries(${p} PRIVATE softgl_glut)
 endforeach()
@@ -30,8 +30,9 @@ find_path(SGL_FREEGLUT_INCLUDE GL/freeglut.h PATHS /usr/include NO_DEFAULT_PATH)
 set(freeglut_args "")
 set(freeglut_modes "")
 set(freeglut_argsprog "")
+set(freeglut_layers "")
 if(SGL_FREEGLUT_LIB AND SGL_SYSTEM_GL_LIB AND SGL_FREEGLUT_INCLUDE)
-  foreach(p glut_demo glut_fonts glut_modes glut_args)
+  foreach(p glut_demo glut_fonts glut_modes glut_args glut_layers)
     add_executable(${p}_freeglut ${p}.c)
     target_include_directories(${p}_freeglut PRIVATE ${SGL_FREEGLUT_INCLUDE})
     target_link_libraries(${p}_freeglut PRIVATE ${SGL_FREEGLUT_LIB} ${SGL_SYSTEM_GL_LIB})
@@ -39,6 +40,7 @@ if(SGL_FREEGLUT_LIB AND SGL_SYSTEM_GL_LIB AND SGL_FREEGLUT_INCLUDE)
   set(freeglut_args $<TARGET_FILE:glut_demo_freeglut> $<TARGET_FILE:glut_fonts_freeglut>)
   set(freeglut_modes $<TARGET_FILE:glut_modes_freeglut>)
   set(freeglut_argsprog $<TARGET_FILE:glut_args_freeglut>)
+  set(freeglut_layers $<TARGET_FILE:glut_layers_freeglut>)
 endif()
 
 set(dir ${CMAKE_CURRENT_SOURCE_DIR})
@@ -69,10 +71,17 @@ add_test(NAME glut_backend.modes COMMAND sh ${dir}/compare_test.sh $<TARGET_FILE
 add_test(NAME glut_backend.args COMMAND sh ${dir}/compare_test.sh $<TARGET_FILE:glut_args>
          "${freeglut_argsprog}" ${work}/args -geometry 200x100+10+20 foo -iconic -display
          @DISPLAY@ bar -gldebug -direct -sync)
+# colour maps, overlays, glutLayerGet and game mode: the answers and warnings freeglut gives
+add_test(NAME glut_backend.layers COMMAND sh ${dir}/layers_test.sh $<TARGET_FILE:glut_layers>
+         "${freeglut_layers}" ${dir} ${work}/layers)
+# every function freeglut's headers declare is exported by libsoftgl-glut (or listed as waiting)
+add_test(NAME glut_backend.link COMMAND sh ${dir}/link_test.sh $<TARGET_FILE:softgl_glut>
+         ${dir} ${work}/link)
 add_test(NAME glut_backend.font_data COMMAND sh ${dir}/font_data_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(glut_backend.headless glut_backend.headless_output glut_backend.misuse
                      glut_backend.fonts glut_backend.font_data glut_backend.headers
-                     glut_backend.modes glut_backend.args PROPERTIES
+                     glut_backend.modes glut_backend.args glut_backend.layers
+                     glut_backend.link PROPERTIES
                      LABELS glut_backend SKIP_RETURN_CODE 77 TIMEOUT 120)
 if(NOT SOFTGL_SANITIZE) # the program is built by plain cc, without the sanitizer runtime
   add_test(NAME glut_backend.package COMMAND sh ${dir}/package_test.sh ${CMAKE_BINARY_DIR} ${dir}
