@@ -7,7 +7,6 @@
  * so its glutEnterGameMode fails there and returns 0, as this one does in both backends. */
 #include "glut_internal.h"
 
-#include <ctype.h>
 #include <errno.h>
 #include <limits.h>
 #include <stdlib.h>
@@ -72,13 +71,14 @@ int FGAPIENTRY glutLayerGet(GLenum what)
     }
 }
 
-/* A decimal number at *s (optional sign), clamped to int; advances *s, false when none. */
+/* A decimal number at *s (leading blanks and a sign allowed, as freeglut reads " 640x 480"),
+ * clamped to int; advances *s, false when there is none. */
 static bool parse_int(const char **s, int *out)
 {
     char *end;
     errno = 0;
     long v = strtol(*s, &end, 10);
-    if (end == *s || isspace((unsigned char)**s))
+    if (end == *s)
         return false;
     if (v > INT_MAX || (errno == ERANGE && v > 0))
         v = INT_MAX;
@@ -89,23 +89,26 @@ static bool parse_int(const char **s, int *out)
     return true;
 }
 
-/* "[WxH][:depth][@rate]", each part optional but not all. Every call starts from "nothing said"
- * and keeps what it read before a malformed part, as freeglut does ("640x" gives width 640). */
+/* "[WxH][:depth][@rate]", each part optional but not all, anything after them ignored (freeglut
+ * reads "640x480junk" as 640x480, and "640x480@60:24" as 640x480@60). Every call starts from
+ * "nothing said" and keeps what it read before a malformed part, as freeglut does ("640" gives
+ * width 640 and a warning). */
 void FGAPIENTRY glutGameModeString(const char *string)
 {
     sgl_glut_require_init("glutGameModeString");
     gm_width = gm_height = gm_depth = gm_rate = -1;
     const char *s = string ? string : "";
-    bool ok = false;
-    if (*s != ':' && *s != '@') {
+    bool ok = true;
+    if (*s != ':' && *s != '@')
         ok = parse_int(&s, &gm_width) && *s++ == 'x' && parse_int(&s, &gm_height);
-    } else {
-        ok = true;
+    if (ok && *s == ':') {
+        s++;
+        ok = parse_int(&s, &gm_depth);
     }
-    if (ok && *s == ':')
-        ok = (++s, parse_int(&s, &gm_depth));
-    if (ok && *s == '@')
-        ok = (++s, parse_int(&s, &gm_rate));
+    if (ok && *s == '@') {
+        s++;
+        ok = parse_int(&s, &gm_rate);
+    }
     ok = ok && (gm_width != -1 || gm_depth != -1 || gm_rate != -1);
     if (!ok)
         sgl_glut_warning("glutGameModeString: cannot read game mode \"%s\" (expected "

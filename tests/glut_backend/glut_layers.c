@@ -104,6 +104,9 @@ int main(int argc, char **argv)
     game_mode(":16");
     game_mode("@75");
     game_mode("-5x-5");
+    game_mode(" 640x 480: 16");
+    game_mode("640x480junk");
+    game_mode("640x480@60:24");
     printf("unreadable strings:\n");
     game_mode("garbage");
     game_mode("640");
