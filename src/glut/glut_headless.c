@@ -5,7 +5,9 @@
  * One turn of the main loop is one frame step k (k = 0, 1, ...):
  *   1. windows whose size changed get their reshape callback, newly shown ones their visibility
  *      (and window status) callback;
- *   2. the virtual clock reads floor(k * 1000 / 60) ms (GLUT_ELAPSED_TIME);
+ *   2. the virtual clock reads floor(k * 1000 / 60) + extra ms (GLUT_ELAPSED_TIME), where extra
+ *      counts the repeated queries so far (headless_elapsed): 0 for a program that reads the
+ *      clock at most once per callback;
  *   3. entry k of SOFTGL_GLUT_KEYS, if any, is delivered to the first shown window (key down,
  *      then key up);
  *   4. timers due by the clock fire, in due-time order;
@@ -44,6 +46,9 @@ static struct {
     long frames_written;    /* all windows */
     long step;              /* current frame step */
     long idle_steps;        /* steps in a row that wrote no frame */
+    long extra_ms;          /* ms the clock was moved on by repeated queries (headless_elapsed) */
+    bool queried;           /* GLUT_ELAPSED_TIME was asked during this frame step */
+    unsigned long query_callback; /* sgl_glut.callbacks_begun when it last was */
     script_event *events;   /* SOFTGL_GLUT_KEYS, entry k for step k */
     long event_count;
     int pointer_x, pointer_y;
@@ -263,7 +268,24 @@ static void headless_shutdown(void)
 static double headless_now(void)
 {
     /* integer milliseconds of the frame step: exact, so two runs agree bit for bit */
-    return (double)(hl.step * 1000 / SGL_GLUT_HEADLESS_FPS);
+    return (double)(hl.step * 1000 / SGL_GLUT_HEADLESS_FPS + hl.extra_ms);
+}
+
+/* glutGet(GLUT_ELAPSED_TIME). In a real window a callback that asks for the time again has spent
+ * time since; here nothing moves the clock within a frame step, so a callback waiting for time to
+ * pass would never return. A repeated query - same frame step, no callback begun since the last
+ * query - therefore first moves the clock on by SGL_GLUT_HEADLESS_QUERY_MS. The first query of
+ * each callback reads the clock as it stands, so a program asking once per callback sees exactly
+ * floor(k * 1000 / 60) at step k. The added time is kept: later steps and timers (due by
+ * headless_now) go on from it, so the clock never goes back, and it depends only on the queries
+ * made, so runs stay bit-identical. */
+static double headless_elapsed(void)
+{
+    if (hl.queried && hl.query_callback == sgl_glut.callbacks_begun)
+        hl.extra_ms += SGL_GLUT_HEADLESS_QUERY_MS;
+    hl.queried = true;
+    hl.query_callback = sgl_glut.callbacks_begun;
+    return headless_now();
 }
 
 static int headless_screen_get(GLenum what)
@@ -501,6 +523,7 @@ static void headless_iteration(bool may_wait)
     if (!sgl_glut.leave && may_wait)
         sgl_glut_call_idle();
     hl.step++;
+    hl.queried = false;
     /* a program driving its own loop with glutMainLoopEvent ends here too, cleanly */
     if (sgl_glut.leave && hl.frames_written >= hl.frames_wanted && !sgl_glut.in_main_loop)
         exit(0);
@@ -511,6 +534,7 @@ const sgl_glut_backend sgl_glut_headless_backend = {
     .init = headless_init,
     .shutdown = headless_shutdown,
     .now_ms = headless_now,
+    .elapsed_ms = headless_elapsed,
     .screen_get = headless_screen_get,
     .window_open = headless_open,
     .window_close = headless_close,

@@ -429,7 +429,7 @@ int FGAPIENTRY glutGet(GLenum what)
     }
     sgl_glut_require_init("glutGet");
     switch (what) {
-    case GLUT_ELAPSED_TIME: return (int)sgl_glut.backend->now_ms();
+    case GLUT_ELAPSED_TIME: return (int)sgl_glut.backend->elapsed_ms();
     case GLUT_SCREEN_WIDTH:
     case GLUT_SCREEN_HEIGHT:
     case GLUT_SCREEN_WIDTH_MM:

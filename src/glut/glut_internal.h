@@ -9,8 +9,13 @@
 #include <stddef.h>
 
 /* Virtual clock step of the headless backend: one frame step is 1000/60 ms, so GLUT_ELAPSED_TIME
- * reads floor(step * 1000 / 60) at frame step `step` (0, 16, 33, 50, 66 ...). */
+ * reads floor(step * 1000 / 60) at frame step `step` (0, 16, 33, 50, 66 ...), plus what repeated
+ * queries added (SGL_GLUT_HEADLESS_QUERY_MS). */
 #define SGL_GLUT_HEADLESS_FPS 60
+/* Milliseconds by which the headless clock moves on when GLUT_ELAPSED_TIME is asked again within
+ * one callback and frame step: a callback waiting for time to pass then ends after one query per
+ * millisecond it waits. 1 ms is the unit of the query, so no wait overshoots. */
+#define SGL_GLUT_HEADLESS_QUERY_MS 1
 /* A double-buffered window whose display callback returns this many times in a row without a
  * glutSwapBuffers makes the headless backend stop with an error: no frame would ever be written. */
 #define SGL_GLUT_MAX_DISPLAYS_WITHOUT_SWAP 100
@@ -79,8 +84,11 @@ typedef struct sgl_glut_backend {
     /* glutInit: connect (display name from -display, or NULL); exits with a message on failure */
     void (*init)(const char *display_name);
     void (*shutdown)(void);
-    /* milliseconds since glutInit (headless: the virtual clock) */
+    /* milliseconds since glutInit (headless: the virtual clock), for timers */
     double (*now_ms)(void);
+    /* the same clock as glutGet(GLUT_ELAPSED_TIME) reads it: headless, a repeated query within
+     * one callback first moves the virtual clock on by SGL_GLUT_HEADLESS_QUERY_MS */
+    double (*elapsed_ms)(void);
     int (*screen_get)(GLenum query); /* GLUT_SCREEN_WIDTH/HEIGHT(_MM) */
     /* Window life: open after the window struct (size, title, buffer) is set up. */
     void (*window_open)(sgl_glut_window *w);
@@ -140,6 +148,9 @@ typedef struct sgl_glut_state {
     sgl_glut_timer *timers;
     unsigned long timer_seq;
     void (*idle)(void);
+    /* program callbacks the main loop has begun (timer, reshape, display, idle, input, visibility,
+     * entry): the headless clock tells a callback's repeated time queries from its first */
+    unsigned long callbacks_begun;
     /* input state */
     int modifiers;              /* GLUT_ACTIVE_* of the event being delivered */
     bool in_input_callback;     /* glutGetModifiers is only meaningful then */

@@ -4,6 +4,12 @@
 
 #include <stdlib.h>
 
+/* called just before the main loop runs a program callback (see sgl_glut_state.callbacks_begun) */
+static void begin_callback(void)
+{
+    sgl_glut.callbacks_begun++;
+}
+
 void sgl_glut_fire_timers(double now_ms)
 {
     /* Only timers that existed when this turn began fire now: a callback that re-arms itself
@@ -20,6 +26,7 @@ void sgl_glut_fire_timers(double now_ms)
         void (*cb)(int) = t->callback;
         int value = t->value;
         free(t);
+        begin_callback();
         cb(value);
     }
 }
@@ -38,10 +45,12 @@ void sgl_glut_reshape_if_needed(sgl_glut_window *w)
         return;
     w->need_reshape = false;
     sgl_glut_make_current(w);
-    if (w->reshape)
+    if (w->reshape) {
+        begin_callback();
         w->reshape(w->width, w->height);
-    else
+    } else {
         glViewport(0, 0, w->width, w->height); /* GLUT's default reshape */
+    }
 }
 
 bool sgl_glut_display_window(sgl_glut_window *w)
@@ -55,6 +64,7 @@ bool sgl_glut_display_window(sgl_glut_window *w)
     sgl_glut_make_current(w);
     w->need_redisplay = false;
     w->swapped = false;
+    begin_callback();
     w->display();
     if (sgl_glut_window_get(id) != w)
         return false;
@@ -70,8 +80,10 @@ bool sgl_glut_display_window(sgl_glut_window *w)
 
 void sgl_glut_call_idle(void)
 {
-    if (sgl_glut.idle)
+    if (sgl_glut.idle) {
+        begin_callback();
         sgl_glut.idle();
+    }
 }
 
 /* Input callbacks run with their window current and glutGetModifiers answering. The callers
@@ -81,6 +93,7 @@ static void begin_input(sgl_glut_window *w, int modifiers)
     sgl_glut_make_current(w);
     sgl_glut.modifiers = modifiers;
     sgl_glut.in_input_callback = true;
+    begin_callback();
 }
 
 static void end_input(void)
@@ -133,10 +146,14 @@ void sgl_glut_deliver_visibility(sgl_glut_window *w, bool visible)
 {
     int id = w->id; /* a callback may destroy w: look it up again by id after each */
     sgl_glut_make_current(w);
-    if (w->window_status)
+    if (w->window_status) {
+        begin_callback();
         w->window_status(visible ? GLUT_FULLY_RETAINED : GLUT_HIDDEN);
-    if (sgl_glut_window_get(id) == w && w->visibility)
+    }
+    if (sgl_glut_window_get(id) == w && w->visibility) {
+        begin_callback();
         w->visibility(visible ? GLUT_VISIBLE : GLUT_NOT_VISIBLE);
+    }
     if (sgl_glut_window_get(id) == w)
         w->visibility_sent = visible;
 }
@@ -144,8 +161,10 @@ void sgl_glut_deliver_visibility(sgl_glut_window *w, bool visible)
 void sgl_glut_deliver_entry(sgl_glut_window *w, bool entered)
 {
     sgl_glut_make_current(w);
-    if (w->entry)
+    if (w->entry) {
+        begin_callback();
         w->entry(entered ? GLUT_ENTERED : GLUT_LEFT);
+    }
 }
 
 void FGAPIENTRY glutMainLoopEvent(void)

@@ -563,6 +563,7 @@ const sgl_glut_backend sgl_glut_x11_backend = {
     .init = x11_init,
     .shutdown = x11_shutdown,
     .now_ms = x11_now,
+    .elapsed_ms = x11_now, /* real time moves by itself */
     .screen_get = x11_screen_get,
     .window_open = x11_open,
     .window_close = x11_close,

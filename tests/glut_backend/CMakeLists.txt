@@ -8,7 +8,7 @@ if(NOT TARGET softgl_glut)
 endif()
 find_package(PNG REQUIRED)
 
-foreach(p glut_demo glut_args glut_bad glut_fonts glut_state glut_modes)
+foreach(p glut_demo glut_args glut_bad glut_fonts glut_state glut_modes glut_clock)
   add_executable(${p} ${p}.c)
   target_link_libraries(${p} PRIVATE softgl_glut)
 endforeach()
@@ -51,6 +51,12 @@ add_test(NAME glut_backend.headless COMMAND sh ${dir}/headless_test.sh $<TARGET_
 add_test(NAME glut_backend.headless_output COMMAND sh ${dir}/headless_output_test.sh
          $<TARGET_FILE:glut_demo> $<TARGET_FILE:glut_args> $<TARGET_FILE:glut_pngtool>
          ${work}/headless_output)
+# a display callback waiting 500 ms on GLUT_ELAPSED_TIME finishes, twice alike; the clock read
+# once per callback is floor(k * 1000 / 60) ms. A clock that stands still within a frame step
+# hangs the program: the script stops it after 5 s, the TIMEOUT below is the backstop.
+add_test(NAME glut_backend.clock COMMAND sh ${dir}/clock_test.sh $<TARGET_FILE:glut_clock>
+         $<TARGET_FILE:glut_pngtool> ${dir} ${work}/clock)
+set_tests_properties(glut_backend.clock PROPERTIES LABELS glut_backend TIMEOUT 15)
 add_test(NAME glut_backend.misuse COMMAND sh ${dir}/misuse_test.sh $<TARGET_FILE:glut_bad> ${work}/misuse)
 if(SOFTGL_GLUT_HAVE_X11)
   add_test(NAME glut_backend.x11 COMMAND sh ${dir}/x11_test.sh $<TARGET_FILE:glut_demo>
