@@ -149,7 +149,8 @@ typedef struct sgl_glut_state {
     unsigned long timer_seq;
     void (*idle)(void);
     /* program callbacks the main loop has begun (timer, reshape, display, idle, input, visibility,
-     * entry): the headless clock tells a callback's repeated time queries from its first */
+     * entry): the headless clock tells a callback's repeated time queries from its first. A close
+     * callback is not counted: glutDestroyWindow runs it as part of its caller. */
     unsigned long callbacks_begun;
     /* input state */
     int modifiers;              /* GLUT_ACTIVE_* of the event being delivered */
