@@ -4,6 +4,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -429,7 +430,10 @@ int FGAPIENTRY glutGet(GLenum what)
     }
     sgl_glut_require_init("glutGet");
     switch (what) {
-    case GLUT_ELAPSED_TIME: return (int)sgl_glut.backend->elapsed_ms();
+    case GLUT_ELAPSED_TIME: { /* GLUT's int: saturates after 2^31 ms (24.8 days) */
+        const double ms = sgl_glut.backend->elapsed_ms();
+        return ms >= (double)INT_MAX ? INT_MAX : (int)ms;
+    }
     case GLUT_SCREEN_WIDTH:
     case GLUT_SCREEN_HEIGHT:
     case GLUT_SCREEN_WIDTH_MM:
