@@ -39,5 +39,8 @@ unsigned sgl_fuzz_below(sgl_fuzz_bytes *b, unsigned n);
 float sgl_fuzz_float(sgl_fuzz_bytes *b);
 /* Up to max bytes: a length byte, then that many bytes (fewer at the input's end). */
 size_t sgl_fuzz_take(sgl_fuzz_bytes *b, size_t max, const uint8_t **out);
+/* The input as a NUL-terminated copy (NUL bytes inside it stay, as separators for the caller);
+ * free() it. NULL when memory ran out. */
+char *sgl_fuzz_cstring(const uint8_t *data, size_t size);
 
 #endif

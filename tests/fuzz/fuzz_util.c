@@ -73,3 +73,13 @@ size_t sgl_fuzz_take(sgl_fuzz_bytes *b, size_t max, const uint8_t **out)
     b->n -= n;
     return n;
 }
+
+char *sgl_fuzz_cstring(const uint8_t *data, size_t size)
+{
+    char *s = malloc(size + 1);
+    if (!s)
+        return NULL;
+    memcpy(s, data, size);
+    s[size] = '\0';
+    return s;
+}

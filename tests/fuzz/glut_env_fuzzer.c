@@ -148,11 +148,9 @@ static void set_env(int k, const char *value)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    char *buf = malloc(size + 1);
+    char *buf = sgl_fuzz_cstring(data, size);
     if (!buf)
         return 0;
-    memcpy(buf, data, size);
-    buf[size] = '\0';
     char *field[3] = {NULL, NULL, NULL};
     char *argv[MAX_ARGS + 2], *before[MAX_ARGS + 2];
     int argc = 0, nfield = 0;

@@ -56,11 +56,9 @@ static void check_accepted(const struct render_opts *o)
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     /* arguments end at NUL bytes (the last one at the end of the input) */
-    char *buf = malloc(size + 1);
+    char *buf = sgl_fuzz_cstring(data, size);
     if (!buf)
         return 0;
-    memcpy(buf, data, size);
-    buf[size] = '\0';
     char *argv[MAX_ARGS + 2];
     int argc = 0;
     argv[argc++] = "softgl-render";

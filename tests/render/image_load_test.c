@@ -196,6 +196,51 @@ static void check_truncations(const char *name, const struct buf *file, size_t k
 }
 
 /* A deterministic xorshift generator for the mutation cases. */
+#ifdef RENDER_HAVE_JPEG
+/* w x h RGB pixels through libjpeg into a new buffer (*out, *size; free() it): components 3
+ * (RGB) or 1 (the green channel as grey); quality 1..100, or -1 for libjpeg's default;
+ * progressive by libjpeg's standard script, or by the scan script given (then 4:4:4). */
+static void jpeg_encode(const unsigned char *rgb, int w, int h, int components, int quality,
+                        int progressive, const jpeg_scan_info *scans, int nscans,
+                        unsigned char **out, unsigned long *size)
+{
+    struct jpeg_compress_struct ci;
+    struct jpeg_error_mgr jerr;
+    ci.err = jpeg_std_error(&jerr);
+    jpeg_create_compress(&ci);
+    jpeg_mem_dest(&ci, out, size);
+    ci.image_width = (JDIMENSION)w;
+    ci.image_height = (JDIMENSION)h;
+    ci.input_components = components;
+    ci.in_color_space = components == 3 ? JCS_RGB : JCS_GRAYSCALE;
+    jpeg_set_defaults(&ci);
+    if (quality > 0)
+        jpeg_set_quality(&ci, quality, TRUE);
+    if (progressive)
+        jpeg_simple_progression(&ci);
+    if (scans) {
+        for (int c = 0; c < components; c++)
+            ci.comp_info[c].h_samp_factor = ci.comp_info[c].v_samp_factor = 1;
+        ci.scan_info = scans;
+        ci.num_scans = nscans;
+    }
+    jpeg_start_compress(&ci, TRUE);
+    unsigned char *grey = malloc((size_t)w);
+    while (ci.next_scanline < (JDIMENSION)h) {
+        JSAMPROW row = (JSAMPROW)rgb + 3 * (size_t)w * ci.next_scanline;
+        if (components == 1 && grey) {
+            for (int x = 0; x < w; x++)
+                grey[x] = row[3 * x + 1];
+            row = grey;
+        }
+        jpeg_write_scanlines(&ci, &row, 1);
+    }
+    free(grey);
+    jpeg_finish_compress(&ci);
+    jpeg_destroy_compress(&ci);
+}
+#endif
+
 static uint32_t rng_state = 0x9e3779b9u;
 
 static uint32_t rng(void)
@@ -1003,26 +1048,9 @@ static void test_png_jpeg_other(void)
         memcpy(rgb + 3 * i, c, 3);
         memcpy(want + 4 * i, c, 4);
     }
-    struct jpeg_compress_struct ci;
-    struct jpeg_error_mgr jerr;
     unsigned char *out = NULL;
     unsigned long outsize = 0;
-    ci.err = jpeg_std_error(&jerr);
-    jpeg_create_compress(&ci);
-    jpeg_mem_dest(&ci, &out, &outsize);
-    ci.image_width = JW;
-    ci.image_height = JH;
-    ci.input_components = 3;
-    ci.in_color_space = JCS_RGB;
-    jpeg_set_defaults(&ci);
-    jpeg_set_quality(&ci, 100, TRUE);
-    jpeg_start_compress(&ci, TRUE);
-    while (ci.next_scanline < JH) {
-        JSAMPROW row = rgb + 3 * JW * ci.next_scanline;
-        jpeg_write_scanlines(&ci, &row, 1);
-    }
-    jpeg_finish_compress(&ci);
-    jpeg_destroy_compress(&ci);
+    jpeg_encode(rgb, JW, JH, 3, 100, 0, NULL, 0, &out, &outsize);
     struct buf j = {out, outsize, outsize};
     /* Only the columns away from the red/blue edge are compared tightly. */
     struct sgl_image img;
@@ -1253,39 +1281,9 @@ static void jpeg_build(struct buf *b, int components, int progressive,
     for (int i = 0; i < JW * JH; i++)
         for (int c = 0; c < 3; c++)
             px[3 * i + c] = pattern[i / JW % H][i % JW % W][c];
-    struct jpeg_compress_struct ci;
-    struct jpeg_error_mgr jerr;
     unsigned char *out = NULL;
     unsigned long outsize = 0;
-    ci.err = jpeg_std_error(&jerr);
-    jpeg_create_compress(&ci);
-    jpeg_mem_dest(&ci, &out, &outsize);
-    ci.image_width = JW;
-    ci.image_height = JH;
-    ci.input_components = components;
-    ci.in_color_space = components == 3 ? JCS_RGB : JCS_GRAYSCALE;
-    jpeg_set_defaults(&ci);
-    if (progressive)
-        jpeg_simple_progression(&ci);
-    if (scans) {
-        for (int c = 0; c < components; c++)
-            ci.comp_info[c].h_samp_factor = ci.comp_info[c].v_samp_factor = 1;
-        ci.scan_info = scans;
-        ci.num_scans = nscans;
-    }
-    jpeg_start_compress(&ci, TRUE);
-    unsigned char grey[JW];
-    while (ci.next_scanline < JH) {
-        JSAMPROW row = px + 3 * JW * ci.next_scanline;
-        if (components == 1) {
-            for (int x = 0; x < JW; x++)
-                grey[x] = row[3 * x + 1];
-            row = grey;
-        }
-        jpeg_write_scanlines(&ci, &row, 1);
-    }
-    jpeg_finish_compress(&ci);
-    jpeg_destroy_compress(&ci);
+    jpeg_encode(px, JW, JH, components, -1, progressive, scans, nscans, &out, &outsize);
     b->n = 0;
     for (unsigned long i = 0; i < outsize; i++)
         put8(b, out[i]);
