@@ -17,6 +17,9 @@
 /* Whether a cap of the list above is enabled; per-unit caps answer for ctx->active_texture.
  * False for any other cap. */
 bool sgl_enable_extra_get(const sgl_context *ctx, GLenum cap);
+/* The nine GL_MAP1_* (dims 1) or GL_MAP2_* (dims 2) enables at once, bit m for the cap
+ * GL_MAP1_COLOR_4 + m (or GL_MAP2_COLOR_4 + m): one read per glEvalCoord, not nine lookups. */
+unsigned sgl_enable_extra_eval_maps(const sgl_context *ctx, int dims);
 /* The same for an explicit texture unit (texturing validates every unit, not the active one). */
 bool sgl_enable_extra_unit_get(const sgl_context *ctx, GLenum cap, unsigned unit);
 

@@ -120,6 +120,16 @@ bool sgl_enable_extra_unit_get(const sgl_context *ctx, GLenum cap, unsigned unit
     return bit >= 0 && ((v.unit[unit] >> bit) & 1u);
 }
 
+unsigned sgl_enable_extra_eval_maps(const sgl_context *ctx, int dims)
+{
+    /* global_caps lists each dimension's nine map caps in enum order, one after the other. */
+    const GLenum first = dims == 1 ? GL_MAP1_COLOR_4 : GL_MAP2_COLOR_4;
+    const int bit = GLOBAL_BIT(first);
+    assert(bit >= 0 && GLOBAL_BIT(first + 8) == bit + 8);
+    _Static_assert(SGL_EVAL_MAPS == 9, "nine map caps per dimension");
+    return (extra_read(ctx).global >> bit) & ((1u << SGL_EVAL_MAPS) - 1);
+}
+
 bool sgl_enable_extra_get(const sgl_context *ctx, GLenum cap)
 {
     return sgl_enable_extra_unit_get(ctx, cap, ctx->active_texture);

@@ -9,18 +9,8 @@
 #include <math.h>
 #include <stdint.h>
 
-/* The enables of the maps of one dimension as a mask (bit per map, eval.h). The enables live
- * with the other capabilities of api_enable.c, which also saves them for GL_ENABLE_BIT and
- * GL_EVAL_BIT. */
-static unsigned enabled_maps(const sgl_context *ctx, int dims)
-{
-    const GLenum first = dims == 1 ? GL_MAP1_COLOR_4 : GL_MAP2_COLOR_4;
-    unsigned maps = 0;
-    for (int m = 0; m < SGL_EVAL_MAPS; m++)
-        if (sgl_enable_extra_get(ctx, first + (GLenum)m))
-            maps |= 1u << m;
-    return maps;
-}
+/* The map enables live with the other capabilities of api_enable.c, which also saves them for
+ * GL_ENABLE_BIT and GL_EVAL_BIT; sgl_enable_extra_eval_maps reads one dimension's as a mask. */
 
 /* ---- glMap1, glMap2 ------------------------------------------------------------------------ */
 
@@ -221,7 +211,7 @@ void GLAPIENTRY glEvalCoord1f(GLfloat u)
 {
     SGL_GET_CONTEXT(ctx);
     SGL_SAVE(ctx, EvalCoord1f, u);
-    sgl_eval_coord1(ctx, enabled_maps(ctx, 1), u);
+    sgl_eval_coord1(ctx, sgl_enable_extra_eval_maps(ctx, 1), u);
 }
 
 void GLAPIENTRY glEvalCoord1d(GLdouble u) { glEvalCoord1f((GLfloat)u); }
@@ -232,7 +222,8 @@ void GLAPIENTRY glEvalCoord2f(GLfloat u, GLfloat v)
 {
     SGL_GET_CONTEXT(ctx);
     SGL_SAVE(ctx, EvalCoord2f, u, v);
-    sgl_eval_coord2(ctx, enabled_maps(ctx, 2), sgl_enable_extra_get(ctx, GL_AUTO_NORMAL), u, v);
+    sgl_eval_coord2(ctx, sgl_enable_extra_eval_maps(ctx, 2),
+                    sgl_enable_extra_get(ctx, GL_AUTO_NORMAL), u, v);
 }
 
 void GLAPIENTRY glEvalCoord2d(GLdouble u, GLdouble v) { glEvalCoord2f((GLfloat)u, (GLfloat)v); }
@@ -243,14 +234,15 @@ void GLAPIENTRY glEvalPoint1(GLint i)
 {
     SGL_GET_CONTEXT(ctx);
     SGL_SAVE(ctx, EvalPoint1, i);
-    sgl_eval_point1(ctx, enabled_maps(ctx, 1), i);
+    sgl_eval_point1(ctx, sgl_enable_extra_eval_maps(ctx, 1), i);
 }
 
 void GLAPIENTRY glEvalPoint2(GLint i, GLint j)
 {
     SGL_GET_CONTEXT(ctx);
     SGL_SAVE(ctx, EvalPoint2, i, j);
-    sgl_eval_point2(ctx, enabled_maps(ctx, 2), sgl_enable_extra_get(ctx, GL_AUTO_NORMAL), i, j);
+    sgl_eval_point2(ctx, sgl_enable_extra_eval_maps(ctx, 2),
+                    sgl_enable_extra_get(ctx, GL_AUTO_NORMAL), i, j);
 }
 
 /* ---- glEvalMesh ---------------------------------------------------------------------------- */
@@ -264,7 +256,7 @@ void GLAPIENTRY glEvalMesh1(GLenum mode, GLint i1, GLint i2)
         sgl_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    sgl_eval_mesh1(ctx, enabled_maps(ctx, 1), mode, i1, i2);
+    sgl_eval_mesh1(ctx, sgl_enable_extra_eval_maps(ctx, 1), mode, i1, i2);
 }
 
 void GLAPIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
@@ -276,6 +268,6 @@ void GLAPIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
         sgl_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    sgl_eval_mesh2(ctx, enabled_maps(ctx, 2), sgl_enable_extra_get(ctx, GL_AUTO_NORMAL), mode, i1,
-                   i2, j1, j2);
+    sgl_eval_mesh2(ctx, sgl_enable_extra_eval_maps(ctx, 2),
+                   sgl_enable_extra_get(ctx, GL_AUTO_NORMAL), mode, i1, i2, j1, j2);
 }
